@@ -1,0 +1,32 @@
+# Jupyter Book 1.x configuration (Sphinx-based). Built from the project root:
+#   jupyter-book build .      -> _build/html
+title: "vcwing: a variable camber wing, reproduced"
+author: "the vcwing authors, after T. Martindale (2011)"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns:
+  - _build
+  - .venv
+  - "**/.ipynb_checkpoints"
+  - .pytest_cache
+  - notebooks/parts
+  - tests
+  - benchmarks
+  - README.md
+
+execute:
+  execute_notebooks: force
+  timeout: 600
+  allow_errors: false
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+
+sphinx:
+  config:
+    # no widget/require.js scripts from CDNs (see shared notes: offline book)
+    nb_ipywidgets_js: {}
+    html_show_copyright: false

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Build the executed book into _build/html (sets up the environment first).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+start=$(date +%s)
+.venv/bin/jupyter-book build . --keep-going
+echo "book built in $(( $(date +%s) - start )) s: $(pwd)/_build/html/index.html"
