@@ -1,0 +1,296 @@
+"""Published tables of the dissertation, read from ``data/*.csv``.
+
+Every numeric table of Martindale (2011) is stored as a CSV file in ``data/`` (index:
+``data/README.md``).  A file starts with ``#`` comment lines (title, source table and page,
+how lost signs and exponents were restored), then a header whose cells read
+``name [unit]`` (``[-]`` for dimensionless; ``[see unit]`` when the unit varies per row
+and is given in the ``unit`` column), then the rows.  A free-text ``comment`` column says
+how each sign-sensitive value was decided.
+
+>>> from vcwing import data
+>>> b1 = data.table("B.1")            # doctest: +SKIP
+>>> b1.attrs["units"]["y"]            # doctest: +SKIP
+'m'
+
+Each table has a :class:`Schema` (expected columns, which are numeric, which may be
+empty); :func:`read_csv` checks a file against it and raises ``FileNotFoundError`` (naming
+the path) or ``ValueError`` (naming the file, row and column) on any mismatch.  Others can
+use :func:`read_csv` with their own :class:`Schema` for their input files.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import pandas as pd
+
+__all__ = [
+    "DATA_DIR", "Column", "Schema", "SCHEMAS", "read_csv", "table", "tables", "schema",
+    "quoted", "quoted_values", "Quoted", "parameter",
+]
+
+DATA_DIR = Path(__file__).resolve().parents[1] / "data"
+
+_HEADER = re.compile(r"^\s*(?P<name>[^\[\]]+?)\s*(?:\[(?P<unit>[^\[\]]*)\])?\s*$")
+
+
+@dataclass(frozen=True)
+class Column:
+    """One expected column: ``name`` (plain, without unit), ``numeric`` (cells parse as
+    float), ``nullable`` (an empty cell is allowed and read as NaN / empty string),
+    ``unit`` (required unit string in the header; ``None`` accepts any), ``integer``
+    (numeric and whole: returned as int, e.g. strip numbers)."""
+
+    name: str
+    numeric: bool = True
+    nullable: bool = False
+    unit: str | None = None
+    integer: bool = False
+
+
+@dataclass(frozen=True)
+class Schema:
+    """Expected layout of one CSV file (columns in order)."""
+
+    file: str
+    title: str
+    columns: tuple[Column, ...]
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(c.name for c in self.columns)
+
+
+def _t(name, nullable=True):
+    """A text column."""
+    return Column(name, numeric=False, nullable=nullable)
+
+
+def _n(name, unit=None, nullable=False):
+    """A numeric column."""
+    return Column(name, numeric=True, nullable=nullable, unit=unit)
+
+
+def _i(name):
+    """An integer index column (strip, panel, segment number)."""
+    return Column(name, numeric=True, unit="-", integer=True)
+
+
+_COMMENT = _t("comment")
+# parameter tables: one quantity per row, the unit in its own column
+_PARAM = (_t("parameter", False), _t("description"), _n("value", "see unit"),
+          _t("unit", False), _COMMENT)
+
+SCHEMAS: dict[str, Schema] = {
+    "3.2": Schema("table_3_2.csv", "Parameters defining the NACA 23012 airfoil", _PARAM),
+    "4.1": Schema("table_4_1.csv", "Definition of the flight state for verification and "
+                  "validation", _PARAM),
+    "4.2": Schema("table_4_2.csv", "Longitudinal aerodynamic results", (
+        _t("derivative", False), _t("unit", False), _n("published", "see unit", True),
+        _n("tornado", "see unit", True), _n("error", "%", True), _COMMENT)),
+    "4.3": Schema("table_4_3.csv", "Lateral aerodynamic results", (
+        _t("derivative", False), _t("unit", False), _n("published", "see unit", True),
+        _n("tornado", "see unit", True), _n("error", "%", True), _COMMENT)),
+    "4.4": Schema("table_4_4.csv", "Parameters defining the cantilever beam", _PARAM),
+    "5.1": Schema("table_5_1.csv", "Comparison of mass and stiffness parameters", (
+        _t("parameter", False), _t("description"), _t("unit", False),
+        _n("beam", "see unit"), _n("wing", "see unit"), _COMMENT)),
+    "5.2": Schema("table_5_2.csv", "Effect of aileron and camber deflection on the airfoil "
+                  "maximum camber", (
+        _n("delta_a_deg", "deg"), _n("camber_aileron", "%c"), _n("delta_c", "-"),
+        _n("camber_variable", "%c"), _COMMENT)),
+    "5.3": Schema("table_5_3.csv", "Lift curve slope for each wing strip", (
+        _i("strip"), _n("CL_alpha", "1/rad"), _COMMENT)),
+    "5.4": Schema("table_5_4.csv", "Parameters calculated using the Citation V wing", _PARAM),
+    "B.1": Schema("table_B1.csv", "Geometric properties for each wing strip", (
+        _i("strip"), _n("y", "m"), _n("A", "m^2"), _n("J", "m^4"), _n("Sea", "m^3"),
+        _COMMENT)),
+    "B.2": Schema("table_B2.csv", "Inertial properties for each wing strip", (
+        _i("panel"), _n("m", "kg"), _n("Iyy", "kg m^2"), _n("EI", "N m^2"),
+        _n("GJ", "N m^2"), _COMMENT)),
+    "C.1": Schema("table_C1.csv", "Parameters defining the wing geometry",
+                  _PARAM[:4] + (_t("reference"), _COMMENT)),
+    "C.2": Schema("table_C2.csv", "Parameters defining the horizontal tail geometry",
+                  _PARAM[:4] + (_t("reference"), _COMMENT)),
+    "C.3": Schema("table_C3.csv", "Parameters defining the vertical tail geometry",
+                  _PARAM[:4] + (_t("reference"), _COMMENT)),
+    "D.1": Schema("table_D1.csv", "Aircraft weight and balance parameters", _PARAM),
+    "F.1": Schema("table_F1.csv", "Definition of the RCAM trajectory segments", (
+        _i("segment"), _n("xE", "m"), _n("yE", "m"), _n("zE", "m"),
+        _t("description", False), _COMMENT)),
+}
+
+QUOTED = Schema("quoted_values.csv", "Published numbers quoted in the prose", (
+    _t("id", False), _n("value", "see unit"), _t("unit", False), _t("section", False),
+    _t("quote", False), _COMMENT))
+
+
+def tables() -> list[str]:
+    """Ids of all published tables, e.g. ``["3.2", "4.1", ..., "F.1"]``."""
+    return list(SCHEMAS)
+
+
+def schema(id: str) -> Schema:
+    """The :class:`Schema` of table ``id``; ``ValueError`` for an unknown id."""
+    try:
+        return SCHEMAS[str(id)]
+    except KeyError:
+        raise ValueError(f"unknown table id {id!r}; valid ids: {', '.join(SCHEMAS)}") from None
+
+
+def _split_header(cell: str, path: Path, col: int) -> tuple[str, str | None]:
+    m = _HEADER.match(cell)
+    if not m:
+        raise ValueError(f"{path}: header column {col + 1} {cell!r} is not 'name [unit]'")
+    return m["name"], m["unit"]
+
+
+def read_csv(path, schema: Schema) -> pd.DataFrame:
+    """Read and validate one CSV file against ``schema``.
+
+    Leading ``#`` lines become ``df.attrs["source"]`` (the line naming the source) and
+    ``df.attrs["notes"]`` (all of them); header cells ``name [unit]`` become plain column
+    names with ``df.attrs["units"][name] = unit``.  Raises ``FileNotFoundError`` if the
+    file is missing and ``ValueError`` naming the file, row (data row, 1-based, and file
+    line) and column for a missing, unexpected or misordered column, a wrong unit, an
+    empty cell in a non-nullable column, a non-numeric cell in a numeric column, or a
+    non-finite number.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"published table file not found: {path}")
+    with path.open(newline="", encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    notes, body, first = [], [], None
+    for i, line in enumerate(lines):
+        if first is None and line.startswith("#"):
+            notes.append(line.lstrip("#").strip())
+        elif first is None:
+            if line.strip():
+                first = i
+                body.append(line)
+        else:
+            body.append(line)
+    if first is None:
+        raise ValueError(f"{path}: no header line found")
+    rows = list(csv.reader(body))
+    header = [_split_header(c, path, j) for j, c in enumerate(rows[0])]
+    names = [h[0] for h in header]
+    if names != list(schema.names):
+        missing = [n for n in schema.names if n not in names]
+        extra = [n for n in names if n not in schema.names]
+        raise ValueError(
+            f"{path}: columns {names} do not match the expected {list(schema.names)}"
+            + (f"; missing column(s) {missing}" if missing else "")
+            + (f"; unexpected column(s) {extra}" if extra else ""))
+    units = {}
+    for (name, unit), col in zip(header, schema.columns, strict=True):
+        if col.unit is not None and unit != col.unit:
+            raise ValueError(f"{path}: column {name!r} has unit [{unit}], expected [{col.unit}]")
+        units[name] = unit if unit is not None else ""
+    data = {c.name: [] for c in schema.columns}
+    for r, cells in enumerate(rows[1:], start=1):
+        line_no = first + 1 + r  # 1-based file line
+        if not any(c.strip() for c in cells):
+            continue
+        if len(cells) != len(schema.columns):
+            raise ValueError(f"{path}: row {r} (line {line_no}) has {len(cells)} cells, "
+                             f"expected {len(schema.columns)} ({', '.join(schema.names)})")
+        for cell, col in zip(cells, schema.columns, strict=True):
+            s = cell.strip()
+            where = f"{path}: row {r} (line {line_no}), column {col.name!r}"
+            if not s:
+                if not col.nullable:
+                    raise ValueError(f"{where}: empty cell in a required column")
+                data[col.name].append(math.nan if col.numeric else "")
+                continue
+            if col.numeric:
+                try:
+                    v = float(s)
+                except ValueError:
+                    raise ValueError(f"{where}: non-numeric cell {s!r}") from None
+                if not math.isfinite(v):
+                    raise ValueError(f"{where}: non-finite value {s!r}")
+                data[col.name].append(v)
+            else:
+                data[col.name].append(s)
+    df = pd.DataFrame(data)
+    for col in schema.columns:
+        if col.integer:
+            bad = df.index[df[col.name] % 1 != 0]
+            if len(bad):
+                raise ValueError(f"{path}: row {bad[0] + 1}, column {col.name!r}: "
+                                 f"{df[col.name].iloc[bad[0]]} is not an integer")
+            df[col.name] = df[col.name].astype(int)
+    df.attrs["title"] = schema.title
+    df.attrs["units"] = units
+    df.attrs["notes"] = notes
+    src = next((n for n in notes if n.lower().startswith("source:")), None)
+    df.attrs["source"] = src.split(":", 1)[1].strip() if src else str(path)
+    df.attrs["file"] = str(path)
+    return df
+
+
+@lru_cache(maxsize=None)
+def _load(id: str, data_dir: str) -> pd.DataFrame:
+    s = schema(id)
+    return read_csv(Path(data_dir) / s.file, s)
+
+
+def table(id: str, *, data_dir=None) -> pd.DataFrame:
+    """Published table ``id`` ("3.2", "4.1", ..., "5.4", "B.1", ..., "F.1") as a DataFrame.
+
+    Column names are plain (``y``, ``EI``...); units are in ``df.attrs["units"]``, the
+    source table and page in ``df.attrs["source"]``, the title in ``df.attrs["title"]``.
+    A fresh copy is returned, so callers may modify it.
+    """
+    s = schema(id)
+    df = _load(str(id), str(Path(data_dir) if data_dir else DATA_DIR)).copy()
+    df.attrs = {k: (dict(v) if isinstance(v, dict) else v) for k, v in df.attrs.items()}
+    df.attrs["title"] = f"Table {id}: {s.title}"
+    return df
+
+
+def parameter(id: str, name: str) -> float:
+    """Value of row ``name`` of a parameter table (3.2, 4.1, 4.4, 5.4, C.1-C.3, D.1)."""
+    df = table(id)
+    if "parameter" not in df or "value" not in df:
+        raise ValueError(f"table {id} is not a parameter table (no 'parameter'/'value')")
+    hit = df[df["parameter"] == name]
+    if hit.empty:
+        raise ValueError(f"table {id} has no parameter {name!r}; valid: "
+                         f"{', '.join(df['parameter'])}")
+    return float(hit["value"].iloc[0])
+
+
+@dataclass(frozen=True)
+class Quoted:
+    """A published number quoted in the prose (``data/quoted_values.csv``)."""
+
+    id: str
+    value: float
+    unit: str
+    section: str
+    quote: str
+
+
+def quoted_values(*, data_dir=None) -> pd.DataFrame:
+    """All quoted numbers: columns id, value, unit, section, quote, comment."""
+    d = Path(data_dir) if data_dir else DATA_DIR
+    return read_csv(d / QUOTED.file, QUOTED)
+
+
+def quoted(id: str, *, data_dir=None) -> Quoted:
+    """One quoted number by ``id`` (value with its unit, section and the quoted phrase)."""
+    df = quoted_values(data_dir=data_dir)
+    hit = df[df["id"] == id]
+    if hit.empty:
+        raise ValueError(f"no quoted value with id {id!r} in {df.attrs['file']}; "
+                         f"valid ids: {', '.join(df['id'])}")
+    r = hit.iloc[0]
+    return Quoted(r["id"], float(r["value"]), r["unit"], r["section"], r["quote"])
