@@ -1,0 +1,454 @@
+"""Strip-theory wing structure: assumed modes and generalized matrices (Sec. 3.3, 5.1).
+
+The half wing is a cantilever clamped at the root (y = 0) with two generalized
+coordinates, heave ``w`` (positive up, along z_W) and twist ``theta`` (positive nose up,
+right-hand rotation about y_W), both measured at the tip:
+``w(y, t) = W(y) w(t)``, ``theta(y, t) = H(y) theta(t)`` (Eq 3.11).  Axes: wing frame,
+x aft, y right (spanwise, the elastic axis, Sec. 3.1), z up; SI units, radians.
+
+* :func:`bending_mode` -- W(y), the first cantilever bending mode normalized to a unit
+  tip value (Eq 3.12-3.13, beta*s = 1.875104), and its derivatives.
+* :func:`torsion_mode` -- H(y) = sin(pi y / 2 s) (Eq 3.14) and its derivatives.
+* :func:`exhaustion_sum` -- the "method of exhaustion" of Eq 3.19-3.22, evaluated
+  literally; it telescopes to the endpoint-free Riemann sum
+  ``(l/2**n) * sum_{j=1}^{2**n-1} f(j l / 2**n)`` (biased low: it drops the end values).
+* :func:`generalized_matrices` -- M, I_theta, S, k_w, k_theta of Eq 3.18-3.22 with every
+  hidden choice a named option; :func:`wing_matrices` (Citation V half wing, Tables B.1
+  and B.2) and :func:`beam_matrices` (the uniform "discrete cantilever beam" of Sec. 4.2,
+  Table 4.4) give the presets ``"dissertation"`` (reproduces Table 5.1) and
+  ``"consistent"``.
+
+The dissertation's hidden choices (reproduce Table 5.1 to < 0.4 %):
+
+``integration="exhaustion", n=4`` (wing) / ``n=5`` (beam)
+    Eq 3.19-3.22 summed with n dyadic levels (16 or 32 sub-intervals, end points dropped).
+``inertia="distributed"``
+    the per-strip mass m_i [kg], pitch inertia Iyy_i [kg m^2] of Table B.2 and the static
+    moment Sea_i of Table B.1 are used as if they were per-unit-span distributions
+    [kg/m, kg m, kg], linearly interpolated between strip centroids (held constant
+    outside the first and last centroid).
+``torsion_strain="curvature"``
+    k_theta = integral GJ (H'')^2 dy, as printed in Eq 3.22b.
+
+The consistent alternative: ``integration="quadrature"`` (composite Gauss-Legendre,
+converged), ``inertia="lumped"`` (M = sum m_i W(y_i)^2 etc.: strip masses and inertias
+are lumped at the strip centroids) and ``torsion_strain="twist_rate"`` (St Venant torsion:
+strain energy 1/2 integral GJ (theta')^2 dy, so k_theta = integral GJ (H')^2 dy).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = [
+    "BETA_S", "WingStrips", "GeneralizedMatrices", "bending_mode", "torsion_mode",
+    "exhaustion_sum", "integrate", "generalized_matrices", "wing_strips", "uniform_strips",
+    "wing_matrices", "beam_matrices", "strip_edges", "PRESETS",
+]
+
+BETA_S = 1.875104
+"""beta*s of the first cantilever bending mode (Eq 3.13; root of cos x cosh x = -1)."""
+
+#: option sets of the two presets (keyword arguments of :func:`generalized_matrices`)
+PRESETS = {
+    "dissertation": dict(integration="exhaustion", inertia="distributed",
+                         torsion_strain="curvature"),
+    "consistent": dict(integration="quadrature", inertia="lumped",
+                       torsion_strain="twist_rate"),
+}
+_N_DISSERTATION = {"wing": 4, "beam": 5}
+
+
+def _positive(name, value):
+    value = float(value)
+    if not np.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    return value
+
+
+def _choice(name, value, valid):
+    if value not in valid:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, valid))}; got {value!r}")
+    return value
+
+
+# --------------------------------------------------------------------------- modes
+def bending_mode(y, semispan, derivative=0, *, beta_s=BETA_S):
+    """First cantilever bending mode W(y) with unit tip value (Eq 3.12-3.13).
+
+    ``W(y) = [sin(by) - sinh(by) - sigma (cos(by) - cosh(by))] / |...|_{y=s}`` with
+    ``b = beta_s / s`` and ``sigma = (sin bs + sinh bs) / (cos bs + cosh bs)``.  Clamped at
+    y = 0 (W = W' = 0), free at y = s (W'' = W''' = 0 for the root beta_s = 1.875104).
+    ``derivative`` 0, 1, 2 or 3 returns d^k W / dy^k [1/m^k].  Other roots of
+    cos x cosh x = -1 (4.694091, 7.854757, 10.995541; Sec. 4.2.1) give the higher modes,
+    each normalized to |W(s)| = 1 with the sign of Eq 3.12.
+    """
+    s = _positive("semispan", semispan)
+    bs = _positive("beta_s", beta_s)
+    if derivative not in (0, 1, 2, 3):
+        raise ValueError(f"derivative must be 0, 1, 2 or 3, got {derivative!r}")
+    y = np.asarray(y, dtype=float)
+    b = bs / s
+    sigma = (np.sin(bs) + np.sinh(bs)) / (np.cos(bs) + np.cosh(bs))
+    x = b * y
+    # d^k/dx^k of sin, sinh, cos, cosh
+    sin_k = [np.sin, np.cos, lambda t: -np.sin(t), lambda t: -np.cos(t)][derivative]
+    cos_k = [np.cos, lambda t: -np.sin(t), lambda t: -np.cos(t), np.sin][derivative]
+    sinh_k = np.sinh if derivative % 2 == 0 else np.cosh
+    cosh_k = np.cosh if derivative % 2 == 0 else np.sinh
+    f = sin_k(x) - sinh_k(x) - sigma * (cos_k(x) - cosh_k(x))
+    tip = abs(np.sin(bs) - np.sinh(bs) - sigma * (np.cos(bs) - np.cosh(bs)))
+    return f * b**derivative / tip
+
+
+def torsion_mode(y, semispan, derivative=0, *, order=1):
+    """Torsion mode H(y) = sin(k y), k = order * pi / (2 s), unit tip value (Eq 3.14, 4.6).
+
+    ``order=1`` is Eq 3.14, the first cantilever torsion mode (clamped root, free tip:
+    H(0) = 0, H'(s) = 0).  ``order`` = 2n - 1 = 3, 5, 7 are the higher modes (Eq 4.6 with
+    the (2n - 1) of Eq 4.7; the printed (2n + 1) of Eq 4.6 starts at order 3).
+    ``derivative`` 0, 1 or 2 returns d^k H / dy^k [1/m^k].
+    """
+    s = _positive("semispan", semispan)
+    if derivative not in (0, 1, 2):
+        raise ValueError(f"derivative must be 0, 1 or 2, got {derivative!r}")
+    if int(order) != order or order < 1 or order % 2 == 0:
+        raise ValueError(f"order must be an odd positive integer (1, 3, 5, ...), got {order!r}")
+    y = np.asarray(y, dtype=float)
+    k = order * np.pi / (2 * s)
+    f = [np.sin, np.cos, lambda t: -np.sin(t)][derivative](k * y)
+    sign = np.sin(order * np.pi / 2)  # makes H(s) = +1 for every odd order
+    return sign * f * k**derivative
+
+
+# --------------------------------------------------------------------- integration
+def exhaustion_sum(f, length, n, *, form="literal"):
+    """The "method of exhaustion" sum of Eq 3.19-3.22 over [0, length] with n levels.
+
+    ``form="literal"`` evaluates the printed double sum
+    ``l * sum_{i=1}^{n} sum_{j=1}^{2^i - 1} (-1)^(j+1) 2^(-i) f(j l 2^(-i))``;
+    ``form="telescoped"`` its closed form ``(l/2^n) sum_{j=1}^{2^n - 1} f(j l/2^n)``, an
+    endpoint-free Riemann sum (a point first seen at level k gets weight
+    2^-k - sum_{i>k} 2^-i = 2^-n).  Both are identical to rounding; neither converges
+    faster than O(l/2^n) because the end values f(0), f(l) are dropped.  ``f`` must be
+    vectorized (array of y -> array).
+    """
+    length = _positive("length", length)
+    if int(n) != n or n < 1:
+        raise ValueError(f"n (number of exhaustion levels) must be an integer >= 1, got {n!r}")
+    n = int(n)
+    _choice("form", form, ("literal", "telescoped"))
+    if form == "telescoped":
+        y = np.arange(1, 2**n) * length / 2**n
+        return float(length / 2**n * np.sum(f(y)))
+    levels = np.repeat(np.arange(1, n + 1), 2 ** np.arange(1, n + 1) - 1)
+    j = np.concatenate([np.arange(1, 2**i) for i in range(1, n + 1)])
+    w = (-1.0) ** (j + 1) * 2.0 ** (-levels)
+    return float(length * np.sum(w * f(j * length * 2.0 ** (-levels))))
+
+
+def integrate(f, length, *, method="quadrature", n=4, knots=(), points=8, panels=64):
+    """Integral of f over [0, length]: ``"exhaustion"`` (Eq 3.19, n levels) or
+    ``"quadrature"`` (composite Gauss-Legendre with ``points`` nodes on each of ``panels``
+    equal sub-intervals, further split at ``knots`` where f has kinks, e.g. the strip
+    centroids of a piecewise-linear interpolant; converged to ~1e-12 relative)."""
+    _choice("method", method, ("exhaustion", "quadrature"))
+    if method == "exhaustion":
+        return exhaustion_sum(f, length, n)
+    length = _positive("length", length)
+    edges = np.linspace(0.0, length, int(panels) + 1)
+    k = np.asarray(knots, dtype=float)
+    edges = np.unique(np.concatenate([edges, k[(k > 0) & (k < length)]]))
+    xg, wg = np.polynomial.legendre.leggauss(int(points))
+    a, b = edges[:-1, None], edges[1:, None]
+    y = 0.5 * (a + b) + 0.5 * (b - a) * xg
+    return float(np.sum(0.5 * (b - a) * wg * f(y)))
+
+
+# ---------------------------------------------------------------------- strip data
+def strip_edges(y, root=0.0):
+    """Strip boundaries implied by strip centroids ``y`` taken as strip mid-points,
+    starting at ``root``: e_0 = root, e_{i+1} = 2 y_i - e_i.  For Table B.1 this ends at
+    8.489 m, the projected semispan 8.51 cos(4 deg) of the dihedral wing (the y column is
+    projected on y_W).  Raises ``ValueError`` if the centroids do not give increasing
+    edges."""
+    y = np.asarray(y, dtype=float)
+    e = np.empty(y.size + 1)
+    e[0] = root
+    for i, yi in enumerate(y):  # recursion; 21 strips
+        e[i + 1] = 2 * yi - e[i]
+    if np.any(np.diff(e) <= 0):
+        raise ValueError(f"strip centroids y={y} do not give increasing strip edges {e}")
+    return e
+
+
+@dataclass(frozen=True)
+class WingStrips:
+    """Per-strip structural data of a half wing (Tables B.1, B.2), root to tip.
+
+    y [m] strip centroids (y_W); m [kg] strip mass; Iyy [kg m^2] strip pitch inertia about
+    the elastic axis; EI, GJ [N m^2] section bending / torsion stiffness; Sea static moment
+    about the elastic axis as printed in Table B.1 (sign convention of Eq B.6: absolute
+    distances, so non-negative); semispan [m] (cantilever length s of Eq 3.12-3.14).
+    All arrays have one value per strip; validated on construction.
+    """
+
+    y: np.ndarray
+    m: np.ndarray
+    Iyy: np.ndarray
+    EI: np.ndarray
+    GJ: np.ndarray
+    Sea: np.ndarray
+    semispan: float
+    name: str = field(default="wing", compare=False)
+
+    def __post_init__(self):
+        s = _positive("semispan", self.semispan)
+        object.__setattr__(self, "semispan", s)
+        arrays = {}
+        for key in ("y", "m", "Iyy", "EI", "GJ", "Sea"):
+            a = np.atleast_1d(np.asarray(getattr(self, key), dtype=float))
+            if a.ndim != 1 or a.size == 0:
+                raise ValueError(f"{key} must be a non-empty 1-D array, got shape {a.shape}")
+            if not np.all(np.isfinite(a)):
+                raise ValueError(f"{key} contains non-finite values: {a}")
+            arrays[key] = a
+        n = arrays["y"].size
+        for key, a in arrays.items():
+            if a.size != n:
+                raise ValueError(f"strip arrays have mismatched lengths: y has {n} strips, "
+                                 f"{key} has {a.size}")
+        for key in ("m", "Iyy", "EI", "GJ"):
+            bad = arrays[key] <= 0
+            if np.any(bad):
+                raise ValueError(f"{key} must be positive (valid range > 0); strip(s) "
+                                 f"{np.flatnonzero(bad) + 1} have {arrays[key][bad]}")
+        y = arrays["y"]
+        if np.any(y <= 0) or np.any(y >= s) or np.any(np.diff(y) <= 0):
+            raise ValueError(f"strip centroids y must increase strictly inside (0, semispan="
+                             f"{s}); got {y}")
+        for key, a in arrays.items():
+            a.setflags(write=False)
+            object.__setattr__(self, key, a)
+
+    @property
+    def n_strips(self) -> int:
+        return int(self.y.size)
+
+    def distribution(self, key):
+        """Per-strip value ``key`` as a function of y: linear interpolation between strip
+        centroids, held constant outside [y_1, y_N] (the dissertation's use of Table B.2)."""
+        v = getattr(self, key)
+        return lambda q: np.interp(q, self.y, v)
+
+
+def wing_strips() -> WingStrips:
+    """Citation V half wing from Tables B.1 (y, Sea) and B.2 (m, Iyy, EI, GJ); the
+    semispan is b_w / 2 = 8.51 m (Table C.1 reference span 17.02 m)."""
+    from vcwing import data
+
+    b1, b2 = data.table("B.1"), data.table("B.2")
+    if len(b1) != len(b2):
+        raise ValueError(f"Table B.1 has {len(b1)} strips but Table B.2 has {len(b2)}")
+    semispan = 0.5 * data.parameter("C.1", "b_w")
+    return WingStrips(y=b1["y"].to_numpy(), m=b2["m"].to_numpy(), Iyy=b2["Iyy"].to_numpy(),
+                      EI=b2["EI"].to_numpy(), GJ=b2["GJ"].to_numpy(),
+                      Sea=b1["Sea"].to_numpy(), semispan=semispan, name="wing")
+
+
+def uniform_strips(y, *, mass_per_length, Iyy, EI, GJ, Sea, semispan, name="beam"):
+    """A uniform beam sampled at stations ``y`` (Sec. 4.2 "discrete cantilever beam"):
+    every strip carries the same values; in the dissertation's ``inertia="distributed"``
+    reading they are the distributions mu [kg/m], Iyy [kg m^2/m], Sea [kg m/m]."""
+    y = np.asarray(y, dtype=float)
+    one = np.ones_like(y)
+    return WingStrips(y=y, m=mass_per_length * one, Iyy=Iyy * one, EI=EI * one, GJ=GJ * one,
+                      Sea=Sea * one, semispan=semispan, name=name)
+
+
+# ------------------------------------------------------------ generalized matrices
+@dataclass(frozen=True)
+class GeneralizedMatrices:
+    """Generalized structural matrices of Eq 3.18 about the elastic axis (SI).
+
+    M [kg] generalized mass (tip heave), I_theta [kg m^2] generalized pitch inertia,
+    S [kg m] generalized static moment (mass coupling), k_w [N/m], k_theta [N m/rad];
+    ``options`` records how they were computed.  Coordinates q = (w, theta) at the tip.
+    """
+
+    M: float
+    I_theta: float
+    S: float
+    k_w: float
+    k_theta: float
+    semispan: float
+    options: dict = field(default_factory=dict, compare=False)
+
+    @property
+    def mass_matrix(self) -> np.ndarray:
+        """[[M, S], [S, I_theta]] (Eq 3.18)."""
+        return np.array([[self.M, self.S], [self.S, self.I_theta]])
+
+    @property
+    def stiffness_matrix(self) -> np.ndarray:
+        """diag(k_w, k_theta) (Eq 3.18; the modes are uncoupled in stiffness)."""
+        return np.diag([self.k_w, self.k_theta])
+
+    def natural_frequencies(self, coupled=True) -> np.ndarray:
+        """Undamped natural frequencies [Hz], sorted as (bending-dominated,
+        torsion-dominated) by eigenvector, from K v = omega^2 M v (Eq 3.18 with Q = 0).
+        ``coupled=False`` drops S: (sqrt(k_w/M), sqrt(k_theta/I_theta)) / 2 pi."""
+        if not coupled:
+            return np.sqrt([self.k_w / self.M, self.k_theta / self.I_theta]) / (2 * np.pi)
+        from scipy.linalg import eigh
+
+        lam, vec = eigh(self.stiffness_matrix, self.mass_matrix)
+        if abs(vec[0, 0]) * np.sqrt(self.M) < abs(vec[1, 0]) * np.sqrt(self.I_theta):
+            lam = lam[::-1]  # the first eigenvector is torsion-dominated
+        return np.sqrt(lam) / (2 * np.pi)
+
+    def static_tip(self, force=1000.0, moment=1000.0):
+        """Static tip heave [m] and twist [rad] under a tip force [N] and torque [N m]
+        (Eq 3.18 with zero rates: Q_w = F W(s) = F, Q_theta = M H(s) = M)."""
+        return force / self.k_w, moment / self.k_theta
+
+    def state_matrix(self, coupled=True) -> np.ndarray:
+        """Structural state matrix A for x = (w', theta', w, theta) (the state order of
+        Eq 3.26 with output C = [[0, 0, 1, 0], [0, 0, 0, 1]], Eq 4.2), no aerodynamics."""
+        Mm = self.mass_matrix if coupled else np.diag([self.M, self.I_theta])
+        minv_k = np.linalg.solve(Mm, self.stiffness_matrix)
+        return np.block([[np.zeros((2, 2)), -minv_k], [np.eye(2), np.zeros((2, 2))]])
+
+    def free_response(self, t, w0, theta0, coupled=True):
+        """Free response (w(t), theta(t)) at the tip from rest at (w0, theta0) (Figs 4.11,
+        4.12, 5.3, 5.4), by the matrix exponential of :meth:`state_matrix` (exact for this
+        linear undamped system)."""
+        from scipy.linalg import expm
+
+        t = np.asarray(t, dtype=float)
+        A = self.state_matrix(coupled)
+        dt = np.diff(t)
+        if t.ndim != 1 or t.size < 2 or np.any(dt <= 0) or not np.allclose(dt, dt[0]):
+            raise ValueError("t must be an increasing, uniformly spaced 1-D array")
+        step = expm(A * dt[0])
+        x = np.empty((t.size, 4))
+        x[0] = expm(A * t[0]) @ np.array([0.0, 0.0, w0, theta0])
+        for i in range(1, t.size):  # time stepping: each step depends on the previous
+            x[i] = step @ x[i - 1]
+        return x[:, 2], x[:, 3]
+
+    def as_dict(self):
+        return {"M": self.M, "I_theta": self.I_theta, "S": self.S, "k_w": self.k_w,
+                "k_theta": self.k_theta}
+
+
+def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
+                         inertia="lumped", torsion_strain="twist_rate", beta_s=BETA_S,
+                         semispan=None) -> GeneralizedMatrices:
+    """M, I_theta, S, k_w, k_theta of Eq 3.18-3.22 for ``strips``.
+
+    Parameters
+    ----------
+    integration : "exhaustion" (Eq 3.19-3.22 with ``n`` levels; the dissertation's) or
+        "quadrature" (converged composite Gauss-Legendre, split at the strip centroids).
+    n : exhaustion levels (integer >= 1); Table 5.1 needs 4 for the wing, 5 for the beam.
+    inertia : "distributed" -- m, Iyy, Sea of each strip interpolated linearly between
+        centroids and integrated as if per unit span (Eq 3.19-3.21 as used; dimensionally
+        a per-strip value treated as a distribution); "lumped" -- M = sum m_i W(y_i)^2,
+        I_theta = sum Iyy_i H(y_i)^2, S = sum Sea_i W(y_i) H(y_i) (strip masses and
+        inertias lumped at the centroids; independent of ``integration``).
+    torsion_strain : "curvature" -- k_theta = int GJ (H'')^2 dy (Eq 3.22b as printed);
+        "twist_rate" -- int GJ (H')^2 dy (St Venant torsion, strain energy 1/2 GJ theta'^2).
+    beta_s : first bending eigenvalue (Eq 3.13).
+    semispan : overrides ``strips.semispan`` (cantilever length s).
+
+    EI and GJ are section properties (N m^2) and are always interpolated linearly between
+    strip centroids.  Static moment: Sea as printed in Table B.1 (units m^3, absolute
+    distances, Eq B.6-B.7); its sign convention only affects the sign of S, not the
+    natural frequencies.
+    """
+    _choice("integration", integration, ("exhaustion", "quadrature"))
+    _choice("inertia", inertia, ("distributed", "lumped"))
+    _choice("torsion_strain", torsion_strain, ("curvature", "twist_rate"))
+    if int(n) != n or n < 1:
+        raise ValueError(f"n (number of exhaustion levels) must be an integer >= 1, got {n!r}")
+    s = strips.semispan if semispan is None else _positive("semispan", semispan)
+
+    def W(y, d=0):
+        return bending_mode(y, s, d, beta_s=beta_s)
+
+    def H(y, d=0):
+        return torsion_mode(y, s, d)
+
+    def integral(f):
+        return integrate(f, s, method=integration, n=int(n), knots=strips.y)
+
+    m, Iyy, Sea = (strips.distribution(k) for k in ("m", "Iyy", "Sea"))
+    EI, GJ = strips.distribution("EI"), strips.distribution("GJ")
+    if inertia == "distributed":
+        M = integral(lambda y: m(y) * W(y) ** 2)
+        I_theta = integral(lambda y: Iyy(y) * H(y) ** 2)
+        S = integral(lambda y: Sea(y) * W(y) * H(y))
+    else:
+        Wi, Hi = W(strips.y), H(strips.y)
+        M = float(np.sum(strips.m * Wi**2))
+        I_theta = float(np.sum(strips.Iyy * Hi**2))
+        S = float(np.sum(strips.Sea * Wi * Hi))
+    k_w = integral(lambda y: EI(y) * W(y, 2) ** 2)
+    d = 2 if torsion_strain == "curvature" else 1
+    k_theta = integral(lambda y: GJ(y) * H(y, d) ** 2)
+    options = dict(integration=integration, n=int(n), inertia=inertia,
+                   torsion_strain=torsion_strain, beta_s=beta_s, strips=strips.name)
+    return GeneralizedMatrices(M=M, I_theta=I_theta, S=S, k_w=k_w, k_theta=k_theta,
+                               semispan=s, options=options)
+
+
+def _preset(preset, kind, overrides):
+    _choice("preset", preset, tuple(PRESETS))
+    opts = dict(PRESETS[preset])
+    if preset == "dissertation":
+        opts["n"] = _N_DISSERTATION[kind]
+    opts.update(overrides)
+    return opts
+
+
+def wing_matrices(preset="dissertation", **overrides) -> GeneralizedMatrices:
+    """Generalized matrices of the Citation V half wing (Tables B.1, B.2; Table 5.1 "Wing").
+
+    ``"dissertation"``: exhaustion with n = 4, distributed strip values, (H'')^2 --
+    reproduces Table 5.1 (M 28.58, I 19.01, S 1.700, k_w 7.693e4, k_theta 1.742e4) to
+    < 0.4 % and the coupled frequencies 8.291 / 4.811 Hz (Sec. 6.3).  ``"consistent"``:
+    converged quadrature, lumped strips, (H')^2.  Keyword ``overrides`` replace single
+    options of :func:`generalized_matrices`.
+    """
+    return generalized_matrices(wing_strips(), **_preset(preset, "wing", overrides))
+
+
+def beam_matrices(preset="dissertation", *, mass_per_length=None, **overrides):
+    """Generalized matrices of the uniform "discrete cantilever beam" (Sec. 4.2, Table 4.4;
+    Table 5.1 "Discrete cantilever beam"), sampled at the Table B.1 strip centroids.
+
+    EI, GJ, Iyy, Sea and s from Table 4.4.  ``mass_per_length`` defaults to the total wing
+    mass of Table B.2 spread uniformly, sum(m_i) / s = 80.4 kg/m: Table 5.1's M = 160.1
+    implies 80.2 kg/m with n = 5, while Table 4.4's m = 591.8 kg (69.5 kg/m) or rho A =
+    129.8 kg/m would give 138 or 259 (see :func:`vcwing.beam.table_4_4_checks`).  For the
+    ``"consistent"`` preset the uniform distributions are lumped into strips of the Table
+    B.1 widths (m_i = mu b_i, ...), so lumping is the only change besides quadrature and
+    (H')^2.
+    """
+    from vcwing import beam
+
+    p = beam.reference_parameters()
+    mu = p["mass_per_length"] if mass_per_length is None else mass_per_length
+    mu = _positive("mass_per_length", mu)
+    y = wing_strips().y
+    opts = _preset(preset, "beam", overrides)
+    scale = np.ones_like(y)
+    if opts.get("inertia") == "lumped":
+        scale = np.diff(strip_edges(y))
+    strips = WingStrips(y=y, m=mu * scale, Iyy=p["Iyy"] * scale, EI=p["EI"] * np.ones_like(y),
+                        GJ=p["GJ"] * np.ones_like(y), Sea=p["Sea"] * scale,
+                        semispan=p["semispan"], name="beam")
+    return generalized_matrices(strips, **opts)
