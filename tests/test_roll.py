@@ -124,3 +124,31 @@ def test_linear_law_rejects_bad_stations(bad):
 def test_law_rejects_station_off_the_wing():
     with pytest.raises(ValueError, match="semispan"):
         cd.LinearLaw(SEMI, b0=0.86, bf=SEMI).delta_k([9.0], 1.0)
+
+
+def test_quadratic_response_is_exact_for_quadratics():
+    rng = np.random.default_rng(1)
+    n = 4
+    A = rng.normal(size=(n, n))
+    H = A + A.T
+    g = rng.normal(size=n)
+
+    class R:
+        def __init__(self, x):
+            self.CL = 0.3 + g @ x + 0.5 * x @ H @ x
+            self.CD = x @ x
+            self.CY = self.Cl = self.Cm = self.Cn = 0.0
+
+    resp = cd.fit_quadratic_response(R, n, h=0.7)
+    x = rng.normal(size=n)
+    assert resp.value(x, "CL") == pytest.approx(R(x).CL, rel=1e-10)
+    np.testing.assert_allclose(resp.grad(x, "CD"), 2 * x, atol=1e-10)
+    with pytest.raises(ValueError, match="coefficient"):
+        resp.value(x, "CX")
+
+
+def test_antisymmetric_limit():
+    # published range -4.25..2.25 -> |delta_k| <= 2.25 on both wings; exact 6 %c (printed,
+    # sampled) 2.2345 (Sec. 3.2.2, reading notes: 6 %c is delta_c = 2.234)
+    assert cd.antisymmetric_limit("published") == pytest.approx(2.25)
+    assert cd.antisymmetric_limit("exact") == pytest.approx(2.2345, abs=5e-4)

@@ -239,3 +239,253 @@ class SplineLaw(CamberLaw):
     def shape(self, abs_y):
         B = spline_basis(abs_y, self.b0, self.semispan, len(self.coeffs), self.degree)
         return B @ np.asarray(self.coeffs)
+
+
+# ============================================================== optimization (VLM)
+COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
+
+
+def antisymmetric_limit(limit="published", form="printed"):
+    """Largest ``|delta_k|`` an antisymmetric law may use: the right wing gets
+    ``+delta_k``, the left ``-delta_k`` (Eq 3.9), and both must stay within the 6 %c
+    range of Sec. 3.2.2 (:func:`vcwing.camber.delta_k_limits`): ``min(hi, -lo)``.
+    ``limit="published"``: 2.25 (the quoted range); ``"exact"``: 6 %c for ``form``."""
+    from vcwing import camber
+
+    lo, hi = camber.delta_k_limits(limit=limit, form=form, method="sampled")
+    return float(min(hi, -lo))
+
+
+@dataclass(frozen=True)
+class QuadraticResponse:
+    """Second-order model ``f(x) = c0 + g x + x^T H x / 2`` of the coefficients ``names``
+    (``c0``: (m,), ``g``: (m, n), ``H``: (m, n, n)).  Exact when the VLM's coefficients are
+    quadratic in the camber actuation (circulation linear in the panel slopes, forces
+    quadratic in the circulation)."""
+
+    names: tuple
+    c0: np.ndarray
+    g: np.ndarray
+    H: np.ndarray
+
+    def index(self, name):
+        if name not in self.names:
+            raise ValueError(f"coefficient must be one of {self.names}, got {name!r}")
+        return self.names.index(name)
+
+    def value(self, x, name):
+        i = self.index(name)
+        x = np.asarray(x, float)
+        return float(self.c0[i] + self.g[i] @ x + 0.5 * x @ self.H[i] @ x)
+
+    def grad(self, x, name):
+        i = self.index(name)
+        return self.g[i] + self.H[i] @ np.asarray(x, float)
+
+
+def fit_quadratic_response(fun, n, h=0.5, names=COEFFICIENTS):
+    """Fit :class:`QuadraticResponse` to ``fun(x) -> dict/obj of coefficients`` by
+    central differences along the ``n`` axes and the pairs (``1 + 2n + n(n-1)/2`` calls,
+    exact for a quadratic ``fun`` whatever the step ``h``)."""
+    names = tuple(names)
+
+    def f(x):
+        r = fun(x)
+        return np.array([float(getattr(r, k)) for k in names])
+
+    E = np.eye(n) * h
+    f0 = f(np.zeros(n))
+    fp = np.array([f(E[i]) for i in range(n)])
+    fm = np.array([f(-E[i]) for i in range(n)])
+    g = ((fp - fm) / (2 * h)).T
+    H = np.zeros((len(names), n, n))
+    idx = np.arange(n)
+    H[:, idx, idx] = ((fp + fm - 2 * f0) / h**2).T
+    for i in range(n):
+        for j in range(i + 1, n):
+            fij = f(E[i] + E[j])
+            H[:, i, j] = H[:, j, i] = (fij - fp[i] - fp[j] + f0) / h**2
+    return QuadraticResponse(names, f0, g, H)
+
+
+@dataclass(frozen=True, eq=False)
+class SplineDesign:
+    """A B-spline camber law on the VLM: ``delta_k`` per wing strip ``= basis @ x`` (right
+    wing ``+``, left wing ``-``), ``x`` the spline coefficients in delta_k units.
+
+    Build with :func:`spline_design`.  ``b0`` is where the actuation starts (the fuselage
+    side, Figure 3.8); the spline runs to the tip (``bf = semispan``).
+    """
+
+    aircraft: object
+    state: object
+    b0: float
+    semispan: float
+    n_coeffs: int
+    degree: int
+    stations: np.ndarray
+    basis: np.ndarray
+
+    def delta_k(self, x):
+        return self.basis @ np.asarray(x, float)
+
+    def solve(self, x):
+        from vcwing import vlm
+
+        return vlm.solve(self.aircraft, self.state, delta_k=self.delta_k(x))
+
+    def law(self, x, scale):
+        """The :class:`SplineLaw` of coefficients ``x`` normalized by ``scale``
+        (``delta_k = scale * shape``: use ``delta_c = scale``)."""
+        return SplineLaw(self.semispan, b0=self.b0, coeffs=tuple(np.asarray(x) / scale),
+                         degree=self.degree)
+
+    def response(self, h=0.5):
+        """:class:`QuadraticResponse` of the aircraft coefficients to ``x`` (cached)."""
+        cache = self.__dict__.setdefault("_response", {})
+        if h not in cache:
+            cache[h] = fit_quadratic_response(self.solve, self.n_coeffs, h)
+        return cache[h]
+
+    def influence_gradient(self):
+        """Exact linear sensitivities d(coefficient)/dx at ``x = 0`` from
+        :func:`vcwing.vlm.camber_influence` (one LU factorization), shape (6, n)."""
+        from vcwing import vlm
+
+        inf = vlm.camber_influence(self.aircraft, self.state)
+        D = _influence_matrix(inf, len(self.stations))
+        return D @ self.basis
+
+
+def _influence_matrix(inf, n_strips, names=COEFFICIENTS):
+    """Rows ``names`` of ``camber_influence`` as an array (len(names), n_strips),
+    accepting a DataFrame indexed by coefficient (strips as columns) or the transpose."""
+    import pandas as pd
+
+    if isinstance(inf, pd.DataFrame):
+        if all(k in inf.index for k in names):
+            return inf.loc[list(names)].to_numpy(float)
+        if all(k in inf.columns for k in names):
+            return inf[list(names)].to_numpy(float).T
+    if isinstance(inf, dict):
+        return np.array([np.asarray(inf[k], float) for k in names])
+    arr = np.array([np.asarray(getattr(inf, k), float) for k in names])
+    if arr.shape != (len(names), n_strips):
+        raise ValueError(f"camber_influence has shape {arr.shape}, expected "
+                         f"{(len(names), n_strips)}")
+    return arr
+
+
+def spline_design(aircraft, state, *, n_coeffs=8, degree=3, b0=None):
+    """:class:`SplineDesign` for ``aircraft`` at ``state`` (delta_c of the state ignored).
+
+    ``b0`` [m] defaults to the aircraft's actuation start (Eq 3.10 ``b0``, the fuselage
+    side) via :func:`actuation_stations`.
+    """
+    from vcwing import roll
+
+    y = roll.wing_stations(aircraft, state)
+    b0_ac, _, semispan = actuation_stations(aircraft, y)
+    b0 = b0_ac if b0 is None else float(b0)
+    B = spline_basis(np.abs(y), b0, semispan, n_coeffs, degree)
+    basis = np.sign(y)[:, None] * B
+    return SplineDesign(aircraft, state, b0, semispan, int(n_coeffs), int(degree), y, basis)
+
+
+def actuation_stations(aircraft, stations=None, surface="wing"):
+    """``(b0, bf, semispan)`` [m] of the aircraft's Eq 3.10 law (Figure 3.8,
+    ``aircraft.variable_camber``) and the projected semi-span of ``surface``."""
+    vc = getattr(aircraft, "variable_camber", None)
+    if vc is None:
+        raise ValueError("aircraft defines no Eq 3.10 law (aircraft.variable_camber is None)")
+    le = aircraft.surface(surface).stations()["le"]
+    return float(vc.b0), float(vc.bf), float(le[-1][1])
+
+
+@dataclass(frozen=True, eq=False)
+class Optimum:
+    """Result of a camber-distribution optimization.
+
+    ``x``: spline coefficients (delta_k units); ``law``: the normalized
+    :class:`SplineLaw` (use with ``delta_c = limit``); ``delta_k``: per wing strip;
+    ``coefficients``: the verifying VLM solution's CL, CD, CY, Cl, Cm, Cn;
+    ``predicted``: the same from the quadratic model; ``success``, ``message``, ``nit``.
+    """
+
+    objective: str
+    x: np.ndarray
+    limit: float
+    law: SplineLaw
+    delta_k: np.ndarray
+    coefficients: dict
+    predicted: dict
+    success: bool
+    message: str
+    nit: int
+    result: object
+
+
+def _finish(design, objective, sol, limit, resp):
+    x = np.clip(sol.x, -limit, limit)
+    res = design.solve(x)
+    coeffs = {k: float(getattr(res, k)) for k in COEFFICIENTS}
+    pred = {k: resp.value(x, k) for k in COEFFICIENTS}
+    return Optimum(objective, x, limit, design.law(x, limit), design.delta_k(x), coeffs,
+                   pred, bool(sol.success), str(sol.message), int(getattr(sol, "nit", 0)),
+                   res)
+
+
+def _bounds(design, limit, root_zero):
+    b = [(-limit, limit)] * design.n_coeffs
+    if root_zero:
+        b[0] = (0.0, 0.0)
+    return b
+
+
+def roll_sign(design):
+    """Sign of Cl for positive actuation (the roll direction to maximize)."""
+    return float(np.sign(design.response().g[COEFFICIENTS.index("Cl")].sum()))
+
+
+def optimize_max_roll(design, *, limit="published", root_zero=True):
+    """Coefficients maximizing the rolling moment ``|Cl|`` with ``|delta_k| <= limit`` at
+    every station (box bounds on the B-spline coefficients, sufficient by the
+    convex-hull property).  ``root_zero`` fixes ``delta_k(b0) = 0`` (no step at the
+    fuselage side).  SLSQP on the quadratic model with its exact gradient; the optimum is
+    verified with a full VLM solve."""
+    from scipy.optimize import minimize
+
+    lim = antisymmetric_limit(limit) if isinstance(limit, str) else float(limit)
+    resp = design.response()
+    s = roll_sign(design)
+    x0 = np.full(design.n_coeffs, 0.5 * lim)
+    if root_zero:
+        x0[0] = 0.0
+    sol = minimize(lambda x: -s * resp.value(x, "Cl"), x0,
+                   jac=lambda x: -s * resp.grad(x, "Cl"), method="SLSQP",
+                   bounds=_bounds(design, lim, root_zero),
+                   options=dict(ftol=1e-12, maxiter=200))
+    return _finish(design, "max |Cl|", sol, lim, resp)
+
+
+def optimize_min_drag(design, Cl_required, *, limit="published", root_zero=True):
+    """Coefficients giving ``|Cl| = |Cl_required|`` (in the roll direction of positive
+    actuation) at least drag ``CD`` (the induced-drag penalty ``CD - CD(0)``), with
+    ``|delta_k| <= limit`` at every station.  SLSQP, exact model gradients."""
+    from scipy.optimize import minimize
+
+    lim = antisymmetric_limit(limit) if isinstance(limit, str) else float(limit)
+    resp = design.response()
+    s = roll_sign(design)
+    target = abs(float(Cl_required))
+    best = optimize_max_roll(design, limit=lim, root_zero=root_zero)
+    if target > abs(best.predicted["Cl"]) * (1 + 1e-9):
+        raise ValueError(f"Cl_required = {Cl_required!r} exceeds the largest |Cl| "
+                         f"{abs(best.predicted['Cl']):.5g} reachable within the camber limit")
+    x0 = best.x * target / abs(best.predicted["Cl"])
+    cons = [dict(type="eq", fun=lambda x: s * resp.value(x, "Cl") - target,
+                 jac=lambda x: s * resp.grad(x, "Cl"))]
+    sol = minimize(lambda x: resp.value(x, "CD"), x0, jac=lambda x: resp.grad(x, "CD"),
+                   method="SLSQP", bounds=_bounds(design, lim, root_zero),
+                   constraints=cons, options=dict(ftol=1e-14, maxiter=300))
+    return _finish(design, f"min CD at |Cl| = {target:.4g}", sol, lim, resp)

@@ -24,7 +24,7 @@ Sign convention of the dissertation (Sec. 3.2.3): positive ``delta_c`` (and posi
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -163,3 +163,325 @@ class RollModel:
         if not sol.success:  # pragma: no cover - smooth linear ODE
             raise RuntimeError(f"roll integration failed: {sol.message}")
         return sol.t, sol.y[0], sol.y[1]
+
+
+# ============================================================== aerodynamic sweeps (VLM)
+WING = "wing"  # name of the main wing in vlm.solve(...).strips["surface"]
+CONTROLS = ("aileron", "camber")
+MAPPINGS = ("linear", "table", "increment")
+COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
+
+
+def _vlm():
+    from vcwing import vlm
+
+    return vlm
+
+
+def _check_control(control):
+    if control not in CONTROLS:
+        raise ValueError(f"control must be one of {CONTROLS}, got {control!r}")
+
+
+def wing_strips(result, surface=WING):
+    """Rows of ``result.strips`` that belong to the main wing (both sides), in solver
+    order (the order ``vlm.solve(..., delta_k=...)`` expects)."""
+    s = result.strips
+    w = s[s["surface"] == surface]
+    if w.empty:
+        raise ValueError(f"no strips of surface {surface!r}; surfaces: "
+                         f"{sorted(s['surface'].unique())}")
+    return w
+
+
+def wing_stations(aircraft, state):
+    """Signed spanwise stations y [m] of the wing strips, in ``delta_k`` order."""
+    return wing_strips(_vlm().solve(aircraft, state))["y"].to_numpy(dtype=float)
+
+
+def solve_control(aircraft, state, control, value, *, law=None, stations=None):
+    """VLM solution with one roll control set (other controls as in ``state``).
+
+    ``control="aileron"``: ``value`` is ``delta_a`` [rad]; ``control="camber"``: ``value``
+    is ``delta_c`` [-], spread by ``law`` (a :class:`vcwing.camber_design.CamberLaw`; None:
+    the aircraft's own Eq 3.10 law through ``state.delta_c``).  ``stations``: the wing
+    strip stations (from :func:`wing_stations`) to skip one solve when sweeping.
+    """
+    _check_control(control)
+    vlm = _vlm()
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"value of {control} must be finite, got {value!r}")
+    if control == "aileron":
+        return vlm.solve(aircraft, replace(state, delta_a=value))
+    if law is None:
+        return vlm.solve(aircraft, replace(state, delta_c=value))
+    y = wing_stations(aircraft, state) if stations is None else stations
+    return vlm.solve(aircraft, replace(state, delta_c=value), delta_k=law.delta_k(y, value))
+
+
+def sweep(aircraft, state, control, values, *, law=None, mapping="linear"):
+    """Coefficients against one roll control (Figures 5.6-5.8, G.1-G.3).
+
+    Returns a DataFrame with the control value (``delta_a`` [rad] and ``delta_a_deg``, or
+    ``delta_c``), ``max_camber_pct`` (:func:`max_camber_pct` with ``mapping``) and CL,
+    CD, CY, Cl, Cm, Cn of the whole aircraft (the VLM's reference values and axes).
+    """
+    import pandas as pd
+
+    values = np.atleast_1d(np.asarray(values, dtype=float))
+    stations = None
+    if control == "camber" and law is not None:
+        stations = wing_stations(aircraft, state)
+    rows = []
+    for v in values:
+        r = solve_control(aircraft, state, control, v, law=law, stations=stations)
+        rows.append([getattr(r, c) for c in COEFFICIENTS])
+    df = pd.DataFrame(rows, columns=list(COEFFICIENTS))
+    if control == "aileron":
+        df.insert(0, "delta_a", values)
+        df.insert(1, "delta_a_deg", np.degrees(values))
+    else:
+        df.insert(0, "delta_c", values)
+    df.insert(len(df.columns) - len(COEFFICIENTS), "max_camber_pct",
+              max_camber_pct(values, control, mapping=mapping))
+    df.attrs["control"] = control
+    df.attrs["law"] = "aircraft Eq 3.10" if law is None else law.label
+    df.attrs["mapping"] = mapping
+    return df
+
+
+def equivalent_deflections():
+    """The deflections the dissertation equates with 6 %c maximum camber (Sec. 5.2):
+    ``(delta_a [rad], delta_c [-])`` read from ``data/quoted_values.csv``."""
+    from vcwing import data
+
+    return (np.radians(data.quoted("delta_a_max_camber_deg").value),
+            data.quoted("delta_c_max_camber").value)
+
+
+def max_camber_pct(values, control, *, mapping="linear", hinge=None, form="printed"):
+    """Maximum camber [%c] assigned to a roll-control setting (Table 5.2; x axis of
+    Figures 5.6-5.8 and G.1-G.3), signed by the control.
+
+    mapping:
+      * ``"linear"`` -- the dissertation's plots: the sweeps delta_a = -11..11 deg and
+        delta_c = -2.25..2.25 drawn over -6..6 %c (the settings Sec. 5.2 equates with the
+        6 %c limit, :func:`equivalent_deflections`), linear in between.
+      * ``"table"`` -- Table 5.2 interpolated in ``|value|`` and signed: the largest camber
+        on the wing (base camber 1.855 %c at zero, so the axis jumps at zero).
+      * ``"increment"`` -- consistent alternative: the change of maximum camber from the
+        undeflected 23012 computed by :mod:`vcwing.camber` (camber: ``z0 delta_c``;
+        aileron: plain flap at ``hinge`` measured from the deflected chord).
+    ``values``: ``delta_a`` [rad] or ``delta_c`` [-].
+    """
+    _check_control(control)
+    if mapping not in MAPPINGS:
+        raise ValueError(f"mapping must be one of {MAPPINGS}, got {mapping!r}")
+    v = np.asarray(values, dtype=float)
+    if not np.all(np.isfinite(v)):
+        raise ValueError(f"values must be finite, got {values!r}")
+    if mapping == "linear":
+        da, dc = equivalent_deflections()
+        from vcwing import camber
+
+        return 100 * camber.MAX_CAMBER_LIMIT * v / (da if control == "aileron" else dc)
+    if mapping == "table":
+        from vcwing import data
+
+        t = data.table("5.2")
+        if control == "aileron":
+            xs, zs = np.radians(t["delta_a_deg"].to_numpy()), t["camber_aileron"].to_numpy()
+        else:
+            xs, zs = t["delta_c"].to_numpy(), t["camber_variable"].to_numpy()
+        if np.any(np.abs(v) > xs.max() * (1 + 1e-12)):
+            raise ValueError(f"|values| must lie within Table 5.2 (<= {xs.max():.4g}) for "
+                             f"mapping='table', got up to {np.max(np.abs(v)):.4g}")
+        return np.sign(v) * np.interp(np.abs(v), xs, zs)
+    from vcwing import camber
+
+    z0 = camber.max_camber(0.0, form=form, method="sampled").value
+    if control == "camber":
+        return 100 * z0 * v
+    h = aileron_hinge() if hinge is None else float(hinge)
+    z = camber.max_camber(np.zeros_like(np.abs(v)), form=form, method="sampled",
+                          flap_hinge=h, flap_delta=np.abs(v), reference="deflected_chord")
+    return 100 * np.sign(v) * (np.asarray(z.value) - z0)
+
+
+def _citation():
+    from vcwing import citation
+
+    return citation.citation_v()
+
+
+def aileron(aircraft=None, surface=WING):
+    """Hinge (chord fraction) and projected spanwise extent ``(y_inner, y_outer)`` [m] of
+    the right aileron of ``aircraft`` (default :func:`vcwing.citation_v`; Appendix A: a
+    0.32c aileron over the fourth wing partition)."""
+    ac = _citation() if aircraft is None else aircraft
+    wing = ac.surface(surface)
+    le = wing.stations()["le"]
+    for i, part in enumerate(wing.partitions):
+        for c in part.controls:
+            if c.input == "delta_a":
+                y0, y1 = le[i][1], le[i + 1][1]
+                e0, e1 = c.eta
+                return c.hinge, (y0 + e0 * (y1 - y0), y0 + e1 * (y1 - y0))
+    raise ValueError(f"surface {surface!r} has no control driven by delta_a")
+
+
+def aileron_hinge(aircraft=None):
+    """Hinge line of the aileron as a chord fraction (:func:`aileron`)."""
+    return aileron(aircraft)[0]
+
+
+# ============================================================== smoothness and drag
+def load_jumps(result, surface=WING):
+    """Jumps of the spanwise load ``c cl`` [m] between neighbouring strips of each wing.
+
+    Returns a DataFrame (side, y_inner, y_outer, jump) sorted by ``|jump|`` descending;
+    ``jump = (c cl)_outer - (c cl)_inner``.  The largest ``|jump|`` is the smoothness
+    measure of Sec. 5.2.1 made quantitative (an aileron edge shows as a spike).
+    """
+    import pandas as pd
+
+    w = wing_strips(result, surface)
+    load = w["chord"].to_numpy(float) * w["cl"].to_numpy(float)
+    y = w["y"].to_numpy(float)
+    out = []
+    for side, mask in (("right", y > 0), ("left", y < 0)):
+        order = np.argsort(np.abs(y[mask]))
+        ys, ls = np.abs(y[mask])[order], load[mask][order]
+        out.append(pd.DataFrame({"side": side, "y_inner": ys[:-1], "y_outer": ys[1:],
+                                 "jump": np.diff(ls)}))
+    df = pd.concat(out, ignore_index=True)
+    return df.reindex(df["jump"].abs().sort_values(ascending=False).index).reset_index(
+        drop=True)
+
+
+def max_load_jump(result, surface=WING):
+    """Largest ``|(c cl)_{i+1} - (c cl)_i|`` [m] between neighbouring wing strips."""
+    return float(load_jumps(result, surface)["jump"].abs().max())
+
+
+def roll_damping(aircraft, state, *, p_hat=0.01):
+    """Roll damping ``Cl_p`` per unit ``p b/(2V)`` of the whole aircraft from the VLM
+    (central difference in the body roll rate ``p``; exact for a linear lattice).
+
+    ``b`` is the wing reference span of the VLM result (``result.b_ref``) if it has one,
+    else the span of the wing strips.
+    """
+    vlm = _vlm()
+    b = reference_span(aircraft, state)
+    p = float(p_hat) * 2.0 * state.V / b
+    hi = vlm.solve(aircraft, replace(state, p=state.p + p)).Cl
+    lo = vlm.solve(aircraft, replace(state, p=state.p - p)).Cl
+    return (hi - lo) / (2.0 * float(p_hat))
+
+
+def reference_span(aircraft, state=None):
+    """Wing reference span ``b`` [m] used for Cl and Cn (Table C.1, via the aircraft)."""
+    for name in ("b_ref", "span", "b"):
+        v = getattr(aircraft, name, None)
+        if v is not None and np.isscalar(v):
+            return float(v)
+    ref = getattr(aircraft, "ref", None) or getattr(aircraft, "reference", None)
+    if ref is not None:
+        for name in ("b", "span", "b_ref"):
+            v = getattr(ref, name, None)
+            if v is not None:
+                return float(v)
+    raise ValueError("aircraft has no reference span attribute (b_ref/span/b/ref.b)")
+
+
+# ============================================================== comparisons
+def _setting_for_cl(aircraft, state, control, Cl_target, law=None, probe=None):
+    """Setting of ``control`` whose rolling moment equals ``Cl_target`` (secant on two
+    solves, refined once; the lattice is linear or nearly so in the control)."""
+    probe = (np.radians(5.0) if control == "aileron" else 1.0) if probe is None else probe
+    st = wing_stations(aircraft, state) if (control == "camber" and law is not None) else None
+    c0 = solve_control(aircraft, state, control, 0.0, law=law, stations=st).Cl
+    v = probe
+    for _ in range(3):
+        c1 = solve_control(aircraft, state, control, v, law=law, stations=st).Cl
+        if c1 == c0:
+            raise ValueError(f"{control} produces no rolling moment; cannot match Cl")
+        v_new = v * (Cl_target - c0) / (c1 - c0)
+        if abs(v_new - v) <= 1e-10 * max(1.0, abs(v)):
+            break
+        v = v_new
+    return v
+
+
+def equal_roll_comparison(aircraft, state, Cl_target, cases):
+    """Each roll control set to give ``Cl = Cl_target``: the setting, its induced-drag
+    penalty ``CD - CD(0)`` (Sec. 5.2.1's "drag reduction" claim measured), the side force,
+    yawing moment and the largest strip-to-strip load jump.
+
+    ``cases``: mapping label -> ``("aileron", None)`` or ``("camber", law_or_None)``.
+    Returns a DataFrame indexed by label with columns setting, setting_unit, within_limit,
+    Cl, CD_penalty, CY, Cn, max_jump.
+    """
+    import pandas as pd
+
+    from vcwing import camber_design
+
+    lim_c = camber_design.antisymmetric_limit("published")
+    rows = {}
+    base = _vlm().solve(aircraft, replace(state, delta_a=0.0, delta_c=0.0))
+    for label, (control, law) in cases.items():
+        v = _setting_for_cl(aircraft, state, control, Cl_target, law)
+        st = wing_stations(aircraft, state) if (control == "camber" and law is not None) \
+            else None
+        r = solve_control(aircraft, state, control, v, law=law, stations=st)
+        if control == "aileron":
+            lo, hi = aircraft.control_limits().get("delta_a", (-np.inf, np.inf))
+            ok, unit, shown = lo <= v <= hi, "deg", np.degrees(v)
+        else:
+            ok, unit, shown = abs(v) <= lim_c, "-", v
+        rows[label] = dict(setting=shown, setting_unit=unit, within_limit=bool(ok), Cl=r.Cl,
+                           CD_penalty=r.CD - base.CD, CY=r.CY, Cn=r.Cn,
+                           max_jump=max_load_jump(r))
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+def strip_loads(result, surface=WING, semispan=None):
+    """Wing strip table for plots (Figure 5.5): signed y [m], ``eta`` = y/semispan [%],
+    chord, cl and ``c_cl`` = c cl [m], sorted by y."""
+    w = wing_strips(result, surface)
+    y = w["y"].to_numpy(float)
+    semi = float(np.max(np.abs(y))) if semispan is None else float(semispan)
+    out = w[["y", "chord", "cl"]].copy()
+    out["eta_pct"] = 100 * y / semi
+    out["c_cl"] = out["chord"] * out["cl"]
+    return out.sort_values("y").reset_index(drop=True)
+
+
+def setting(aircraft, state, law, delta_c, *, stations=None, semispan=None):
+    """One camber setting for the sliders: ``(strip_loads, coefficients)`` from one VLM
+    solve (``law=None``: the aircraft's Eq 3.10 law; ``law="aileron"``: ``delta_c`` is
+    ``delta_a`` [rad])."""
+    if isinstance(law, str) and law == "aileron":
+        r = solve_control(aircraft, state, "aileron", delta_c)
+    else:
+        r = solve_control(aircraft, state, "camber", delta_c, law=law, stations=stations)
+    return strip_loads(r, semispan=semispan), {k: float(getattr(r, k)) for k in COEFFICIENTS}
+
+
+def slider_data(aircraft, state, laws, delta_c_values):
+    """Precomputed frames for the camber slider: for each law label and ``delta_c``, the
+    strip loads (y, c cl) and coefficients.  Returns ``(loads, coeffs)``: ``loads`` a
+    DataFrame with columns law, delta_c, y, eta_pct, c_cl; ``coeffs`` one row per frame
+    with law, delta_c, CL, CD, CY, Cl, Cm, Cn."""
+    import pandas as pd
+
+    L, C = [], []
+    for label, law in laws.items():
+        st = None if (law is None or isinstance(law, str)) else wing_stations(aircraft, state)
+        for dc in np.asarray(delta_c_values, float):
+            loads, co = setting(aircraft, state, law, dc, stations=st)
+            loads = loads.assign(law=label, delta_c=dc)
+            L.append(loads[["law", "delta_c", "y", "eta_pct", "c_cl"]])
+            C.append(dict(law=label, delta_c=dc, **co))
+    return pd.concat(L, ignore_index=True), pd.DataFrame(C)
