@@ -1,0 +1,247 @@
+"""Interactive figures that work in the static, offline book *and* in Jupyter.
+
+The pattern (follow it in every notebook part)
+----------------------------------------------
+1. Precompute the curves on a parameter grid and build a kernel-free plotly slider::
+
+       from vcwing import interactive as vi
+       grid = np.linspace(-1.0, 2.25, 14)
+       def traces(dk):                        # one list of traces per grid value
+           return [go.Scatter(x=x, y=100 * naca5_camber(x, dk), name="camber line")]
+       fig = vi.slider_figure(grid, traces, label="delta_k = ", fmt=".2f",
+                              title=lambda dk: f"max camber {100 * ...:.3f} %c",
+                              layout=dict(xaxis_title="x/c [-]", yaxis_title="z/c [%]"))
+       vi.show(fig)
+
+   Each slider step restyles the figure's traces with the precomputed data (plotly
+   ``update`` method), so moving the slider needs no kernel: it works in the built HTML.
+
+2. Give people who run the notebook the live version in a cell tagged ``remove-cell``
+   (the book drops it; it would be a dead widget without a kernel)::
+
+       ```{code-cell} ipython3
+       :tags: [remove-cell]
+       vi.live_slider(lambda dk: make_figure(dk), min=-1.0, max=2.25, step=0.01,
+                      value=0.0, description="delta_k")
+       ```
+
+3. Always display plotly figures with ``vi.show(fig)``, never ``fig.show()``: with
+   plotly >= 6 under nbclient ``fig.show()`` emits only plotly's JSON mime type, which
+   myst-nb drops, so the figure would vanish from the book.  ``show`` emits that JSON
+   part (JupyterLab renders it natively) *and* a ``text/html`` part made with
+   ``include_plotlyjs=False``; the book loads plotly.js once per page from its own
+   static files (``book/_ext/vcwing_offline.py`` copies the plotly package's own
+   ``plotly.min.js``, so the JS always matches the Python package).  Nothing is fetched
+   from the network.
+
+Figures are plain ``plotly.graph_objects.Figure`` objects; keep each one small (a few
+hundred points per trace, a few dozen grid values) so the page stays light.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["show", "mimebundle", "slider_figure", "live_slider", "plotly_js_path",
+           "PLOTLY_MIME"]
+
+PLOTLY_MIME = "application/vnd.plotly.v1+json"
+_counter = itertools.count()
+
+
+def plotly_js_path() -> Path:
+    """Path of the ``plotly.min.js`` shipped inside the installed plotly package."""
+    import plotly
+
+    path = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+    if not path.is_file():
+        raise FileNotFoundError(f"plotly.min.js not found in the plotly package: {path}")
+    return path
+
+
+def _as_figure(fig):
+    import plotly.graph_objects as go
+
+    if isinstance(fig, go.Figure):
+        return fig
+    if isinstance(fig, dict):
+        return go.Figure(fig)
+    raise ValueError(f"fig must be a plotly Figure or dict, got {type(fig).__name__}")
+
+
+def mimebundle(fig, *, config: dict | None = None) -> dict:
+    """The output bundle ``show`` displays: plotly JSON + text/html without plotly.js.
+
+    The HTML ``div`` id is derived from the figure content and a per-process counter, so
+    re-executing a notebook gives stable output while two figures never share an id.
+    """
+    import plotly.io as pio
+
+    fig = _as_figure(fig)
+    config = {"displaylogo": False, "responsive": True, **(config or {})}
+    spec = fig.to_plotly_json()
+    digest = hashlib.sha1(pio.to_json(fig, validate=False).encode()).hexdigest()[:10]
+    div_id = f"vcwing-{digest}-{next(_counter)}"
+    height = fig.layout.height or 450
+    html = fig.to_html(include_plotlyjs=False, full_html=False, config=config,
+                       div_id=div_id, default_height=f"{height}px", validate=False)
+    payload = {"data": spec["data"], "layout": spec["layout"], "config": config}
+    return {PLOTLY_MIME: _jsonable(payload), "text/html": html}
+
+
+def _jsonable(obj):
+    """Plotly figure dict -> JSON-compatible structure (numpy arrays to lists)."""
+    import json
+
+    import plotly.io as pio
+
+    return json.loads(pio.to_json(obj, validate=False))
+
+
+def show(fig, *, config: dict | None = None) -> None:
+    """Display a plotly figure so that it renders in JupyterLab and in the static book.
+
+    Emits plotly's JSON mime part and a ``text/html`` part made with
+    ``include_plotlyjs=False`` (see the module docstring).  config: plotly config
+    options (``displaylogo`` is off by default).
+    """
+    from IPython.display import display
+
+    display(mimebundle(fig, config=config), raw=True)
+
+
+def _check_grid(values) -> np.ndarray:
+    grid = np.asarray(values, dtype=float).ravel()
+    if grid.size == 0:
+        raise ValueError("values (slider grid) must not be empty")
+    if not np.all(np.isfinite(grid)):
+        bad = float(grid[~np.isfinite(grid)][0])
+        raise ValueError(f"values (slider grid) must be finite, got {bad!r}")
+    return grid
+
+
+def _trace_dicts(result, value):
+    import plotly.graph_objects as go
+
+    if isinstance(result, go.Figure):
+        result = list(result.data)
+    elif isinstance(result, dict) or not isinstance(result, Sequence):
+        result = [result]
+    out = []
+    for tr in result:
+        if hasattr(tr, "to_plotly_json"):
+            out.append(tr.to_plotly_json())
+        elif isinstance(tr, dict):
+            out.append(dict(tr))
+        else:
+            raise ValueError(f"traces({value!r}) must return plotly traces or dicts, "
+                             f"got {type(tr).__name__}")
+    return out
+
+
+def slider_figure(values, traces: Callable | Sequence, *, label: str = "",
+                  fmt: str = ".3g", keys: Sequence[str] = ("x", "y"),
+                  title: Callable | None = None, static_traces: Sequence = (),
+                  active: int | None = None, layout: dict | None = None):
+    """Plotly figure with a slider whose steps restyle precomputed traces (no kernel).
+
+    values: 1-D grid of the parameter (finite, not empty).  traces: a function
+    ``traces(value) -> list of traces`` (plotly trace objects or dicts), or a sequence
+    holding one such list per grid value; every value must give the same number of
+    traces of the same types.  keys: trace properties that change with the value (only
+    these are stored per step; the others come from the active value).  title: optional
+    ``title(value) -> str`` shown as the figure title (updated by the slider, e.g. with
+    the maximum camber).  static_traces: traces drawn unchanged (published points, say),
+    after the slider's traces.  active: index of the initial value (default: the grid
+    value closest to 0, else the first).  label, fmt: slider prefix and the format of
+    the step labels.  layout: extra layout properties.
+    Returns a ``plotly.graph_objects.Figure``; display it with ``show``.
+    """
+    import plotly.graph_objects as go
+
+    grid = _check_grid(values)
+    if callable(traces):
+        per_value = [_trace_dicts(traces(float(v)), float(v)) for v in grid]
+    else:
+        if len(traces) != grid.size:
+            raise ValueError(f"traces holds {len(traces)} entries for {grid.size} values")
+        per_value = [_trace_dicts(t, float(v)) for t, v in zip(traces, grid, strict=True)]
+    n = len(per_value[0])
+    if n == 0:
+        raise ValueError("traces(value) returned no trace")
+    for v, trs in zip(grid, per_value, strict=True):
+        types = [t.get("type") for t in trs]
+        if len(trs) != n or types != [t.get("type") for t in per_value[0]]:
+            raise ValueError(f"traces({v!r}) gives {len(trs)} traces of types {types}; "
+                             f"every grid value must give the same {n} trace types")
+    if active is None:
+        active = int(np.argmin(np.abs(grid))) if np.any(grid <= 0) and np.any(
+            grid >= 0) else 0
+    if not 0 <= active < grid.size:
+        raise ValueError(f"active must index the grid [0, {grid.size - 1}], got {active!r}")
+
+    fig = go.Figure(data=[*per_value[active], *static_traces])
+    steps = []
+    for v, trs in zip(grid, per_value, strict=True):
+        data_update = {key: [_compact(t.get(key)) for t in trs] for key in keys}
+        layout_update = {"title.text": title(float(v))} if title else {}
+        steps.append({"method": "update", "label": format(float(v), fmt),
+                      "args": [data_update, layout_update, list(range(n))]})
+    fig.update_layout(
+        sliders=[{"active": active, "steps": steps, "pad": {"t": 50},
+                  "currentvalue": {"prefix": label}}],
+        margin={"l": 60, "r": 20, "t": 60 if title else 30, "b": 40},
+    )
+    if title:
+        fig.update_layout(title_text=title(float(grid[active])))
+    if layout:
+        fig.update_layout(**layout)
+    return fig
+
+
+def _compact(a):
+    """Numeric array -> plain list with 7 significant digits (slider step payload).
+
+    Step arguments stay plain JSON lists (plotly.py would otherwise base64-encode numpy
+    arrays there too); 7 digits keep the page small and are far below plotting accuracy.
+    """
+    if a is None or isinstance(a, str):
+        return a
+    arr = np.asarray(a)
+    if arr.dtype.kind in "fiu":
+        return [float(f"{v:.7g}") for v in arr.astype(float).ravel()]
+    return arr.tolist()
+
+
+def live_slider(figure: Callable, *, min: float, max: float, step: float,  # noqa: A002
+                value: float | None = None, description: str = "value",
+                continuous_update: bool = False):
+    """Live ipywidgets version of a slider figure (needs a running kernel).
+
+    figure: ``figure(value) -> plotly Figure`` (redrawn with ``show`` on every change).
+    min, max, step, value: the ``FloatSlider``; description: its label.  Returns the
+    ``ipywidgets.interactive`` widget; put the call last in a cell tagged
+    ``remove-cell`` so the static book leaves it out.
+    """
+    import ipywidgets as widgets
+
+    lo, hi, st = (float(v) for v in (min, max, step))
+    if not (np.isfinite([lo, hi, st]).all() and lo < hi and st > 0):
+        raise ValueError(f"need finite min < max and step > 0, got min={min!r}, "
+                         f"max={max!r}, step={step!r}")
+    value = lo if value is None else float(value)
+    if not lo <= value <= hi:
+        raise ValueError(f"value must lie in [{lo}, {hi}], got {value!r}")
+    slider = widgets.FloatSlider(value=value, min=lo, max=hi, step=st,
+                                 description=description,
+                                 continuous_update=continuous_update)
+
+    def _draw(v):
+        show(figure(v))
+
+    return widgets.interactive(_draw, v=slider)
