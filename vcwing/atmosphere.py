@@ -86,7 +86,7 @@ def isa(h, *, geopotential: bool = False) -> Atmosphere:
     arr = np.asarray(h, dtype=float)
     bad = ~np.isfinite(arr) | (arr < 0.0) | (arr > H_MAX)
     if bad.any():
-        first = arr[bad].flat[0] if arr.ndim else float(arr)
+        first = float(arr[bad].flat[0]) if arr.ndim else float(arr)
         raise ValueError(f"h = {first!r} m is outside the 1976 ISA range implemented here: "
                          f"0 <= h <= {H_MAX:.0f} m (finite)")
     H = arr if geopotential else R_EARTH * arr / (R_EARTH + arr)
