@@ -1,0 +1,742 @@
+"""Aeroelastic state space of the half wing (Sec. 3.4, 5.3) and its stability boundaries.
+
+The two-degree-of-freedom half wing of Sec. 3.3 (heave ``w`` of the tip in the bending
+mode W(y), twist ``theta`` of the tip in the torsion mode H(y), Eq 3.11-3.14) obeys Eq 3.18
+
+    [[M, S], [S, I_theta]] [w'', theta'']^T + diag(k_w, k_theta) [w, theta]^T = [Q_w, Q_theta]^T
+
+with quasi-steady strip-theory generalized forces (Eq 3.23-3.25)
+
+    Q = C_aero [w', theta']^T + K_aero [w, theta]^T + b_alpha alpha + b_delta_c delta_c .
+
+In state-space form (Eq 3.26-3.28), with the state ordered as printed, x = [w', theta', w,
+theta]:
+
+    x' = [[Mg^-1 C_aero, Mg^-1 (K_aero - K_s)], [I, 0]] x + [[Mg^-1 b_alpha, Mg^-1 b_dc], [0, 0]] u
+    y  = [[0, 0, 1, 0], [0, 0, 0, 1]] x ,      u = [alpha, delta_c] ,  y = [w, theta] .
+
+Units: w [m] (positive up, z_W), theta [rad] (positive nose up about y_W), alpha [rad]
+(aircraft angle of attack), delta_c [-] (camber actuation factor of Eq 3.10).
+
+Local angle of attack of strip i (Eq 3.24c; wing frame x aft, z up, Fig 3.9):
+alpha_i = H(y_i) theta - W(y_i) w'/V + r H(y_i) theta'/V, with ``a`` the distance from the
+aerodynamic centre (c/4) aft to the elastic axis and ``r`` from the elastic axis aft to the
+collocation point (3c/4), so a + r = c/2.  Lift at c/4 gives a nose-up moment a L about the
+elastic axis (Eq 3.24b).
+
+Variants (keyword ``variant``)
+------------------------------
+``"printed"`` -- Eq 3.25 and Eq 3.27 exactly as printed:
+    * every strip carries the aircraft reference area: L_i = q S_w CL_alpha,i alpha_i (the
+      sum of the Table 5.3 strip slopes is 18.5 x the aircraft CL_alpha, so the wing's
+      elastic lift is counted ~18 times over);
+    * no mode weighting: Q_w = sum_i L_i, Q_theta = sum_i a L_i (a single a for all strips);
+    * aircraft lift (CL_alpha alpha, CL_delta_c delta_c) and strip lift are both counted;
+    * K_aero(2,2) = q S_w a sum_i CL_alpha,i H_i;
+    * the alpha input vector of Eq 3.27, q S_w [CL_alpha, a CL_alpha], which drops the
+      c Cm_alpha term of Eq 3.25.
+    It diverges statically at a few m/s (the torsional stiffness is overwhelmed by
+    K_aero(2,2)).
+``"published"`` -- what reproduces the Bode features of Figs 5.9-5.12: as ``"printed"``
+    but K_aero(2,2) = q S_w c Cm_alpha (the aircraft pitch stiffness replaces the strip
+    moment) and the alpha input vector of Eq 3.25, q S_w [CL_alpha, c Cm_alpha + a CL_alpha]
+    (this is what makes the alpha and delta_c responses differ: troughs at 8 Hz for alpha,
+    9/48 Hz for delta_c).  Sign conventions are those of Eq 3.24c; the lost minus signs of
+    the PDF dump were restored so that C_aero(1,1) < 0 (plunge damping), which is also the
+    only choice that gives the published damped peak near 59-60 Hz.
+``"consistent"`` -- dimensionally consistent strip theory: strip i carries its own dynamic
+    pressure x chord x width, L_i = q c_i dy_i cl_alpha,i alpha_i; the generalized forces
+    are mode weighted, Q_w = sum_i L_i W_i, Q_theta = sum_i (a_i L_i + q c_i^2 dy_i cm_i) H_i
+    (virtual work, Eq 3.23, per strip); a_i, r_i per strip from the strip's own chord and
+    elastic axis; the rigid-aircraft alpha enters every strip (no separate aircraft lift);
+    the camber input uses each strip's d cl/d delta_c and d cm_ac/d delta_c; strip
+    cl_alpha from our VLM; structure ``wing_matrices("consistent")``.
+
+Every variant is quasi-steady (no wake lag, no apparent mass), like the dissertation.
+
+Inputs are explicit: :class:`AeroInputs` (strip and wing aerodynamics) and any object with
+attributes ``M, I_theta, S, k_w, k_theta`` (``vcwing.structure.GeneralizedMatrices``).
+Named input choices: ``aero="published"`` (Tables 5.3, 5.4, B.1, C.1 via ``vcwing.data``)
+or ``aero="vcwing"`` (our VLM and sections), ``structure="published"`` (Table 5.1 wing
+column) or ``structure="vcwing"`` (``vcwing.structure.wing_matrices``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+__all__ = [
+    "VARIANTS", "AeroInputs", "AeroMatrices", "StabilityBoundary", "SliderData",
+    "mode_shapes", "published_aero", "published_structure", "vcwing_aero", "default_inputs",
+    "aero_matrices", "system_matrices", "state_space", "eigenvalues", "modal_table",
+    "is_stable", "verdict", "frequency_response", "bode_features", "speed_sweep",
+    "stability_boundary", "slider_data", "slider_point", "vmo_tas", "with_inputs",
+    "table_5_3", "table_5_4", "CITATION_V_VMO",
+]
+
+VARIANTS = ("printed", "published", "consistent")
+
+
+@dataclass(frozen=True, eq=False)
+class AeroInputs:
+    """Aerodynamic inputs of Eq 3.24-3.25 for the right half wing.
+
+    Per strip (arrays of equal length, strips ordered root to tip): ``y`` centroid [m]
+    (y_W), ``cl_alpha`` strip lift-curve slope [1/rad] (Table 5.3), ``chord`` and ``width``
+    [m] (needed by the consistent variant only; ``None`` otherwise), ``a_strip`` and
+    ``r_strip`` [m] (c/4 -> elastic axis, elastic axis -> 3c/4; default a/r scaled with the
+    chord), ``cl_delta_c`` [-] and ``cm_delta_c`` [-] (strip d cl/d delta_c, d cm_ac/d
+    delta_c; consistent variant).  Wing level (Table 5.4, C.1): ``a``, ``r`` [m],
+    ``CL_alpha`` [1/rad], ``Cm_alpha`` [1/rad], ``CL_delta_c`` [-], ``S_w`` [m^2],
+    ``c_ref`` [m], ``semispan`` [m] (mode-shape length s of Eq 3.12-3.14).
+    """
+
+    y: np.ndarray
+    cl_alpha: np.ndarray
+    a: float
+    r: float
+    CL_alpha: float
+    Cm_alpha: float
+    CL_delta_c: float
+    S_w: float
+    c_ref: float
+    semispan: float
+    chord: np.ndarray | None = None
+    width: np.ndarray | None = None
+    a_strip: np.ndarray | None = None
+    r_strip: np.ndarray | None = None
+    cl_delta_c: np.ndarray | None = None
+    cm_delta_c: np.ndarray | None = None
+    source: str = ""
+
+    def __post_init__(self):
+        y = np.asarray(self.y, float)
+        n = y.size
+        for name in ("y", "cl_alpha", "chord", "width", "a_strip", "r_strip", "cl_delta_c",
+                     "cm_delta_c"):
+            v = getattr(self, name)
+            if v is None:
+                continue
+            arr = np.asarray(v, float).reshape(-1)
+            if arr.size != n:
+                raise ValueError(f"AeroInputs.{name} has {arr.size} strips, expected {n} "
+                                 "(the length of y)")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"AeroInputs.{name} contains non-finite values")
+            object.__setattr__(self, name, arr)
+        for name in ("S_w", "c_ref", "semispan"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"AeroInputs.{name} = {getattr(self, name)!r} must be > 0")
+        if np.any(y <= 0) or np.any(y > self.semispan):
+            raise ValueError(f"AeroInputs.y must lie in (0, semispan={self.semispan}] m")
+
+    @property
+    def consistent_ready(self) -> bool:
+        """True if chord and width are given (needed by the consistent variant)."""
+        return self.chord is not None and self.width is not None
+
+
+@dataclass(frozen=True)
+class AeroMatrices:
+    """Generalized aerodynamic forces of Eq 3.25 at one speed:
+    Q = -M [w'', theta''] + C [w', theta'] + K [w, theta] + b_alpha alpha + b_delta_c delta_c.
+    M [kg, kg m; kg m, kg m^2] apparent (non-circulatory) mass, zero unless requested;
+    C [N s/m, N s; N s, N m s], K [N/m, N/rad; N, N m/rad], b [N/rad, N m/rad]."""
+
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    b_alpha: np.ndarray
+    b_delta_c: np.ndarray
+    q: float
+    V: float
+    rho: float
+
+
+# ----------------------------------------------------------------------------- inputs
+def mode_shapes(y, semispan):
+    """Assumed modes of Eq 3.12-3.14 at ``y`` [m], unit value at the tip y = s [m]:
+    (W, H) from ``vcwing.structure.bending_mode`` / ``torsion_mode``."""
+    from vcwing import structure
+
+    return structure.bending_mode(y, semispan), structure.torsion_mode(y, semispan)
+
+
+def _param(table_id, *names):
+    """Value of the first of ``names`` found in parameter table ``table_id``."""
+    from vcwing import data
+
+    df = data.table(table_id)
+    for n in names:
+        hit = df[df["parameter"] == n]
+        if not hit.empty:
+            return float(hit["value"].iloc[0])
+    raise ValueError(f"table {table_id} has none of the parameters {names}; valid: "
+                     f"{', '.join(df['parameter'])}")
+
+
+@lru_cache(maxsize=None)
+def published_aero() -> AeroInputs:
+    """The published aerodynamic inputs: strip slopes of Table 5.3 at the Table B.1 strip
+    centroids, a, r, CL_alpha, Cm_alpha, CL_delta_c of Table 5.4, S_w and the MAC of
+    Table C.1 and the semispan b/2 (Table C.1).  No chords/widths: the consistent variant
+    needs :func:`vcwing_aero`."""
+    from vcwing import data
+
+    t53, b1 = data.table("5.3"), data.table("B.1")
+    return AeroInputs(
+        y=b1["y"].to_numpy(), cl_alpha=t53["CL_alpha"].to_numpy(),
+        a=_param("5.4", "a"), r=_param("5.4", "r"),
+        CL_alpha=_param("5.4", "CL_alpha"), Cm_alpha=_param("5.4", "Cm_alpha"),
+        CL_delta_c=_param("5.4", "CL_dc", "CL_delta_c"),
+        S_w=_param("C.1", "Sw", "S_w"), c_ref=_param("C.1", "cw", "c_w", "MAC"),
+        semispan=_param("C.1", "bw", "b_w", "b") / 2.0,
+        source="published: Tables 5.3, 5.4, B.1, C.1")
+
+
+@lru_cache(maxsize=None)
+def published_structure():
+    """Generalized matrices of Table 5.1, column "wing" (the dissertation's values), as a
+    ``vcwing.structure.GeneralizedMatrices`` (semispan b_w / 2 of Table C.1)."""
+    from vcwing import data, structure
+
+    df = data.table("5.1").set_index("parameter")["wing"]
+    names = ("M", "I_theta", "S", "k_w", "k_theta")
+    missing = [n for n in names if n not in df.index]
+    if missing:
+        raise ValueError(f"table 5.1 lacks parameter(s) {missing}; has {', '.join(df.index)}")
+    return structure.GeneralizedMatrices(
+        **{n: float(df[n]) for n in names}, semispan=0.5 * data.parameter("C.1", "b_w"),
+        options={"source": "published: Table 5.1 (wing)"})
+
+
+@lru_cache(maxsize=None)
+def vcwing_aero() -> AeroInputs:
+    """Aerodynamic inputs computed by vcwing: strip slopes, chords and widths of the right
+    wing from ``vcwing.vlm.strip_lift_slopes`` (Table 5.3) at the Table 4.1 flight state,
+    strip camber derivatives from the VLM, aircraft CL_alpha, Cm_alpha, CL_delta_c from
+    ``vcwing.vlm.derivatives``, elastic-axis position per strip from ``vcwing.sections``."""
+    return _vcwing_aero()
+
+
+def _vcwing_aero() -> AeroInputs:  # pragma: no cover - wired when vlm/sections land
+    raise NotImplementedError("vcwing_aero needs vcwing.vlm.strip_lift_slopes")
+
+
+def _resolve_structure(structure, variant):
+    if structure is None:
+        structure = "vcwing"
+    if isinstance(structure, str):
+        if structure == "published":
+            return published_structure()
+        if structure == "vcwing":
+            from vcwing import structure as st
+
+            return st.wing_matrices("consistent" if variant == "consistent" else "dissertation")
+        raise ValueError(f"structure={structure!r}; valid: 'vcwing', 'published' or an object "
+                         "with M, I_theta, S, k_w, k_theta")
+    for name in ("M", "I_theta", "S", "k_w", "k_theta"):
+        if not hasattr(structure, name):
+            raise ValueError(f"structure object lacks attribute {name!r} (needs M, I_theta, "
+                             "S, k_w, k_theta)")
+    return structure
+
+
+def _resolve_aero(aero, variant):
+    if aero is None:
+        aero = "vcwing"
+    if isinstance(aero, str):
+        if aero == "published":
+            aero = published_aero()
+        elif aero == "vcwing":
+            aero = vcwing_aero()
+        else:
+            raise ValueError(f"aero={aero!r}; valid: 'vcwing', 'published' or AeroInputs")
+    if not isinstance(aero, AeroInputs):
+        raise ValueError(f"aero must be 'vcwing', 'published' or AeroInputs, got {type(aero)}")
+    if variant == "consistent" and not aero.consistent_ready:
+        raise ValueError("variant='consistent' needs strip chord and width in AeroInputs "
+                         f"(source {aero.source!r} has none); use aero='vcwing'")
+    return aero
+
+
+def default_inputs(variant, structure=None, aero=None):
+    """(structure, aero) used by ``variant``: defaults are the vcwing-computed inputs."""
+    _check_variant(variant)
+    return _resolve_structure(structure, variant), _resolve_aero(aero, variant)
+
+
+def _check_variant(variant):
+    if variant not in VARIANTS:
+        raise ValueError(f"variant={variant!r}; valid: {', '.join(VARIANTS)}")
+
+
+def _check_speed(V):
+    V = float(V)
+    if not (math.isfinite(V) and V > 0):
+        raise ValueError(f"V = {V!r} m/s must be finite and > 0 (quasi-steady strip theory "
+                         "divides by V)")
+    return V
+
+
+@lru_cache(maxsize=256)
+def _density(h):
+    """ISA density [kg/m^3] at ``h`` [m]; vcwing.atmosphere.isa raises ValueError naming h
+    and its valid range (0-20 km)."""
+    from vcwing.atmosphere import isa
+
+    return float(isa(float(h)).density)
+
+
+# ----------------------------------------------------------------------------- matrices
+@lru_cache(maxsize=64)
+def _strip_sums(aero: AeroInputs, variant: str):
+    """Speed-independent sums of Eq 3.25 so that C = q/V * Cs, K = q * Ks, b = q * bs."""
+    W, H = mode_shapes(aero.y, aero.semispan)
+    cl = aero.cl_alpha
+    if variant in ("printed", "published"):
+        a, r, Sw = aero.a, aero.r, aero.S_w
+        sW, sH = Sw * np.sum(cl * W), Sw * np.sum(cl * H)
+        Cs = np.array([[-sW, r * sH], [-a * sW, a * r * sH]])
+        if variant == "printed":
+            Ks = np.array([[0.0, sH], [0.0, a * sH]])
+            ba = Sw * np.array([aero.CL_alpha, a * aero.CL_alpha])
+        else:
+            Ks = np.array([[0.0, sH], [0.0, Sw * aero.c_ref * aero.Cm_alpha]])
+            ba = Sw * np.array([aero.CL_alpha, aero.c_ref * aero.Cm_alpha + a * aero.CL_alpha])
+        bd = Sw * np.array([aero.CL_delta_c, a * aero.CL_delta_c])
+        return Cs, Ks, ba, bd
+    c, dy = aero.chord, aero.width
+    a = aero.a_strip if aero.a_strip is not None else aero.a * c / aero.c_ref
+    r = aero.r_strip if aero.r_strip is not None else aero.r * c / aero.c_ref
+    wt = c * dy * cl  # q * wt = dL_i/d alpha_i  [m^2]
+    Cs = np.array([[-np.sum(wt * W * W), np.sum(wt * r * W * H)],
+                   [-np.sum(wt * a * W * H), np.sum(wt * a * r * H * H)]])
+    Ks = np.array([[0.0, np.sum(wt * W * H)], [0.0, np.sum(wt * a * H * H)]])
+    ba = np.array([np.sum(wt * W), np.sum(wt * a * H)])
+    cld = aero.cl_delta_c if aero.cl_delta_c is not None else np.zeros_like(c)
+    cmd = aero.cm_delta_c if aero.cm_delta_c is not None else np.zeros_like(c)
+    bd = np.array([np.sum(c * dy * cld * W), np.sum(c * dy * (a * cld + c * cmd) * H)])
+    return Cs, Ks, ba, bd
+
+
+def _noncirculatory(aero: AeroInputs):
+    """Non-circulatory (apparent-mass) terms of Theodorsen's theory per strip (Bisplinghoff,
+    Ashley & Halfman 1955, Eq 5-308 with C(k) = 1), mode weighted: returns (Ma/rho,
+    Cnc/(rho V)) with b = c/2 and the elastic axis at a_h = 2 a_i / c - 1/2 semichords aft
+    of mid-chord.  Heave h = -W w (h down), pitch alpha = H theta."""
+    W, H = mode_shapes(aero.y, aero.semispan)
+    b = 0.5 * aero.chord
+    dy = aero.width
+    a_i = aero.a_strip if aero.a_strip is not None else aero.a * aero.chord / aero.c_ref
+    ah = a_i / b - 0.5
+    k = np.pi * b * b * dy
+    Ma = np.array([[np.sum(k * W * W), np.sum(k * b * ah * W * H)],
+                   [np.sum(k * b * ah * W * H), np.sum(k * b * b * (0.125 + ah * ah) * H * H)]])
+    Cnc = np.array([[0.0, np.sum(k * W * H)],
+                    [0.0, -np.sum(k * b * (0.5 - ah) * H * H)]])
+    return Ma, Cnc
+
+
+def aero_matrices(V, h=1000.0, *, variant="consistent", aero=None, damping=True,
+                  aero_stiffness=True, apparent_mass=False) -> AeroMatrices:
+    """Generalized aerodynamic force matrices of Eq 3.25 at speed ``V`` [m/s] (true
+    airspeed) and altitude ``h`` [m] (ISA density), for ``variant`` (module docstring).
+    ``damping=False`` drops C_aero (the "undamped" case of Figs 5.9/5.11);
+    ``aero_stiffness=False`` drops K_aero (for checks).  ``apparent_mass=True`` (consistent
+    variant only; an extension, not in the dissertation) adds the non-circulatory lift and
+    moment of thin-airfoil theory: apparent mass and the pitch-rate damping
+    -pi rho b^3 (1/2 - a_h) V theta' that the quasi-steady model of Eq 3.24c lacks."""
+    _check_variant(variant)
+    V = _check_speed(V)
+    rho = _density(h)
+    aero = _resolve_aero(aero, variant)
+    if apparent_mass and variant != "consistent":
+        raise ValueError(f"apparent_mass=True needs variant='consistent', got {variant!r}")
+    Cs, Ks, ba, bd = _strip_sums(aero, variant)
+    q = 0.5 * rho * V * V
+    C = q / V * Cs if damping else np.zeros((2, 2))
+    Ma = np.zeros((2, 2))
+    if apparent_mass:
+        Ma_r, Cnc = _noncirculatory(aero)
+        Ma = rho * Ma_r
+        if damping:
+            C = C + rho * V * Cnc
+    K = q * Ks if aero_stiffness else np.zeros((2, 2))
+    return AeroMatrices(M=Ma, C=C, K=K, b_alpha=q * ba, b_delta_c=q * bd, q=q, V=V, rho=rho)
+
+
+def _mass_stiffness(st):
+    Mg = np.array([[st.M, st.S], [st.S, st.I_theta]], float)
+    Ks = np.diag([float(st.k_w), float(st.k_theta)])
+    return Mg, Ks
+
+
+def system_matrices(V, h=1000.0, *, variant="consistent", damping=True, aero_stiffness=True,
+                    structure=None, aero=None, apparent_mass=False):
+    """(A, B, C, D) of Eq 3.26-3.28 as numpy arrays; state [w', theta', w, theta], inputs
+    [alpha, delta_c], outputs [w, theta].  Cheap (no python-control) for live sliders."""
+    _check_variant(variant)
+    st = _resolve_structure(structure, variant)
+    am = aero_matrices(V, h, variant=variant, aero=aero, damping=damping,
+                       aero_stiffness=aero_stiffness, apparent_mass=apparent_mass)
+    Mg, Ks = _mass_stiffness(st)
+    Mi = np.linalg.inv(Mg + am.M)
+    A = np.zeros((4, 4))
+    A[:2, :2] = Mi @ am.C
+    A[:2, 2:] = Mi @ (am.K - Ks)
+    A[2:, :2] = np.eye(2)
+    B = np.zeros((4, 2))
+    B[:2, 0] = Mi @ am.b_alpha
+    B[:2, 1] = Mi @ am.b_delta_c
+    C = np.zeros((2, 4))
+    C[0, 2] = C[1, 3] = 1.0
+    return A, B, C, np.zeros((2, 2))
+
+
+def state_space(V, h=1000.0, *, variant="consistent", damping=True, aero_stiffness=True,
+                structure=None, aero=None, apparent_mass=False):
+    """Aeroelastic half wing (Eq 3.26-3.28) as ``control.StateSpace``.
+
+    ``V`` true airspeed [m/s] > 0, ``h`` altitude [m] (ISA density, vcwing.atmosphere).
+    ``variant`` "printed" | "published" | "consistent" (module docstring lists every
+    difference).  ``damping`` keeps the aerodynamic damping matrix C_aero (False: the
+    "undamped" system of Figs 5.9/5.11).  ``structure``: "vcwing" (default;
+    ``vcwing.structure.wing_matrices("dissertation")`` for printed/published,
+    ``("consistent")`` for consistent), "published" (Table 5.1) or an object with
+    M, I_theta, S, k_w, k_theta.  ``aero``: "vcwing" (default), "published" (Tables 5.3,
+    5.4) or :class:`AeroInputs`.  ``apparent_mass``: add the non-circulatory terms
+    (consistent variant; see :func:`aero_matrices`).  States w', theta', w, theta; inputs
+    alpha [rad],
+    delta_c [-]; outputs w [m], theta [rad].
+    """
+    import control
+
+    A, B, C, D = system_matrices(V, h, variant=variant, damping=damping,
+                                 aero_stiffness=aero_stiffness, structure=structure,
+                                 aero=aero, apparent_mass=apparent_mass)
+    return control.ss(A, B, C, D, states=["w_dot", "theta_dot", "w", "theta"],
+                      inputs=["alpha", "delta_c"], outputs=["w", "theta"],
+                      name=f"wing_{variant}_{'damped' if damping else 'undamped'}")
+
+
+# ----------------------------------------------------------------------------- analysis
+def _A(sys_or_A):
+    if hasattr(sys_or_A, "A"):
+        return np.asarray(sys_or_A.A, float)
+    return np.asarray(sys_or_A, float)
+
+
+def eigenvalues(sys_or_A):
+    """Eigenvalues [1/s] of the system matrix, sorted by imaginary part then real part."""
+    ev = np.linalg.eigvals(_A(sys_or_A))
+    return ev[np.lexsort((ev.real, ev.imag))]
+
+
+def modal_table(sys_or_A) -> pd.DataFrame:
+    """Eigenvalues with natural frequency, damped frequency and damping ratio.
+
+    Columns: real [1/s], imag [1/s], f_n [Hz] = |lambda|/2pi, f_d [Hz] = |Im|/2pi,
+    zeta [-] = -Re/|lambda| (negative: growing), stable (Re < 0), kind ("oscillatory"
+    or "real").  The verdict of a system is ``all(stable)`` -- not a Bode peak.
+    """
+    ev = eigenvalues(sys_or_A)
+    mag = np.abs(ev)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        zeta = np.where(mag > 0, -ev.real / np.where(mag > 0, mag, 1.0), 0.0)
+    tol = 1e-9 * max(1.0, mag.max(initial=0.0))
+    return pd.DataFrame({
+        "real": ev.real, "imag": ev.imag, "f_n": mag / (2 * np.pi),
+        "f_d": np.abs(ev.imag) / (2 * np.pi), "zeta": zeta, "stable": ev.real < -tol,
+        "kind": np.where(np.abs(ev.imag) > tol, "oscillatory", "real")})
+
+
+def is_stable(sys_or_A, tol=0.0) -> bool:
+    """Asymptotic stability from the eigenvalues: every Re(lambda) < -tol."""
+    return bool(np.all(np.linalg.eigvals(_A(sys_or_A)).real < -tol))
+
+
+def verdict(sys_or_A, rtol=1e-9) -> str:
+    """Stability verdict from the eigenvalues: "asymptotically stable" (all Re < 0),
+    "marginally stable" (max Re within rtol |lambda|_max of 0: a conservative system, e.g.
+    undamped) or "unstable" (some Re > 0).  A finite Bode peak proves nothing."""
+    ev = np.linalg.eigvals(_A(sys_or_A))
+    tol = rtol * max(1.0, float(np.abs(ev).max()))
+    mx = float(ev.real.max())
+    if mx > tol:
+        return "unstable"
+    return "marginally stable" if mx > -tol else "asymptotically stable"
+
+
+def frequency_response(sys_or_abcd, f_hz):
+    """Complex frequency response G(j 2 pi f) [outputs x inputs x len(f)] by one vectorized
+    solve of (j omega I - A) X = B.  ``sys_or_abcd``: StateSpace or (A, B, C, D)."""
+    if hasattr(sys_or_abcd, "A"):
+        A, B, C, D = (np.asarray(getattr(sys_or_abcd, k), float) for k in "ABCD")
+    else:
+        A, B, C, D = (np.asarray(m, float) for m in sys_or_abcd)
+    w = 2 * np.pi * np.asarray(f_hz, float)
+    n = A.shape[0]
+    M = 1j * w[:, None, None] * np.eye(n) - A  # (nf, n, n)
+    X = np.linalg.solve(M, np.broadcast_to(B, (w.size,) + B.shape))
+    G = C @ X + D  # (nf, ny, nu)
+    return np.moveaxis(G, 0, -1)
+
+
+def bode_features(sys_or_abcd, f_hz=None, *, db_prominence=3.0) -> pd.DataFrame:
+    """Peaks and troughs of |G| found numerically on a fine frequency grid.
+
+    ``f_hz`` default: 200 000 log-spaced points in 0.5-200 Hz (step < 0.003 %).  A local
+    maximum (minimum) of 20 log10|G| counts if it stands ``db_prominence`` dB above
+    (below) the neighbouring extrema (scipy.signal prominence).  Returns rows (input,
+    output, kind "peak"/"trough", f_Hz, magnitude_dB).
+    """
+    from scipy.signal import find_peaks
+
+    if f_hz is None:
+        f_hz = np.logspace(np.log10(0.5), np.log10(200.0), 200_000)
+    f_hz = np.asarray(f_hz, float)
+    G = frequency_response(sys_or_abcd, f_hz)
+    with np.errstate(divide="ignore"):
+        mag = 20 * np.log10(np.abs(G))
+    mag = np.where(np.isfinite(mag), mag, -400.0)
+    rows = []
+    names_in, names_out = ("alpha", "delta_c"), ("w", "theta")
+    for i in range(G.shape[0]):
+        for j in range(G.shape[1]):
+            m = mag[i, j]
+            for kind, sgn in (("peak", 1.0), ("trough", -1.0)):
+                idx, _ = find_peaks(sgn * m, prominence=db_prominence)
+                for k in idx:
+                    rows.append((names_in[j], names_out[i], kind, f_hz[k], m[k]))
+    return pd.DataFrame(rows, columns=["input", "output", "kind", "f_Hz", "magnitude_dB"])
+
+
+# ----------------------------------------------------------------------------- speed sweep
+def speed_sweep(speeds, h=1000.0, *, variant="consistent", damping=True, structure=None,
+                aero=None, apparent_mass=False) -> pd.DataFrame:
+    """Eigenvalues against speed (root locus, V-g, V-f data).  One row per speed and
+    eigenvalue: V [m/s], mode (index after sorting by |Im| then Re), real, imag [1/s],
+    f_d [Hz], zeta [-]."""
+    st = _resolve_structure(structure, variant)
+    ae = _resolve_aero(aero, variant)
+    rows = []
+    for V in np.asarray(speeds, float):
+        A = system_matrices(V, h, variant=variant, damping=damping, structure=st, aero=ae,
+                            apparent_mass=apparent_mass)[0]
+        ev = np.linalg.eigvals(A)
+        ev = ev[np.lexsort((ev.real, np.abs(ev.imag)))]
+        for k, lam in enumerate(ev):
+            mag = abs(lam)
+            rows.append((V, k, lam.real, lam.imag, abs(lam.imag) / (2 * np.pi),
+                         -lam.real / mag if mag > 0 else 0.0))
+    return pd.DataFrame(rows, columns=["V", "mode", "real", "imag", "f_d", "zeta"])
+
+
+@dataclass(frozen=True)
+class StabilityBoundary:
+    """Aeroelastic boundaries of one variant at altitude ``h`` [m]; speeds are true
+    airspeeds [m/s] searched in ``V_range``.
+
+    ``divergence_speed``: lowest V with det(K_s - K_aero(V)) = 0 (a real eigenvalue through
+    zero; static divergence), None if none.  ``flutter_speed``: lowest V at which an
+    oscillatory mode becomes unstable -- with ``damping=True`` the lowest upward zero
+    crossing of the largest real part among complex eigenvalues, with ``damping=False``
+    the lowest coalescence (the two frequencies of det(K - omega^2 M) = 0 merge; the
+    discriminant crosses zero); None if none.  ``flutter_frequency`` [Hz] there.
+    ``unstable_at_min``: the system is already unstable at ``V_range[0]`` (then the
+    boundary lies below the searched range; a quasi-steady model without apparent mass can
+    be unstable at any speed > 0).  ``crossings``: every stability change found, as
+    (V, "onset"|"recovery", "oscillatory"|"real", f_Hz).  Roots: grid brackets refined by
+    scipy.optimize.brentq (xtol 1e-6 m/s).
+    """
+
+    variant: str
+    h: float
+    V_range: tuple
+    damping: bool
+    apparent_mass: bool
+    divergence_speed: float | None
+    flutter_speed: float | None
+    flutter_frequency: float | None
+    unstable_at_min: bool
+    crossings: tuple = field(default_factory=tuple)
+
+
+def _roots(fun, grid):
+    """All sign changes of ``fun`` on ``grid``, each refined by brentq: list of
+    (root, direction) with direction +1 for - -> + and -1 for + -> -."""
+    from scipy.optimize import brentq
+
+    vals = np.array([fun(v) for v in grid])
+    s = np.sign(vals)
+    out = []
+    for k in np.nonzero(s[:-1] * s[1:] < 0)[0]:
+        out.append((float(brentq(fun, grid[k], grid[k + 1], xtol=1e-6, rtol=1e-12)),
+                    int(s[k + 1])))
+    return out
+
+
+def stability_boundary(variant="consistent", h=1000.0, *, V_range=(1.0, 300.0), n_grid=300,
+                       damping=True, structure=None, aero=None,
+                       apparent_mass=False) -> StabilityBoundary:
+    """Divergence and flutter speeds of ``variant`` at altitude ``h`` [m], searched over
+    ``V_range`` [m/s] (true airspeed): a geometric grid of ``n_grid`` speeds brackets every
+    sign change, scipy.optimize.brentq refines it (see :class:`StabilityBoundary`)."""
+    _check_variant(variant)
+    st = _resolve_structure(structure, variant)
+    ae = _resolve_aero(aero, variant)
+    lo, hi = (float(v) for v in V_range)
+    _check_speed(lo)
+    if not hi > lo:
+        raise ValueError(f"V_range = {V_range!r}: need 0 < V_min < V_max")
+    grid = np.geomspace(lo, hi, int(n_grid))
+    Mg, Ks = _mass_stiffness(st)
+    scale = float(np.sqrt(max(Ks[0, 0] / Mg[0, 0], Ks[1, 1] / Mg[1, 1])))  # [1/s]
+    tol = 1e-9 * scale
+
+    def mats(V):
+        return aero_matrices(V, h, variant=variant, aero=ae, damping=damping,
+                             apparent_mass=apparent_mass)
+
+    def detK(V):
+        return float(np.linalg.det(Ks - mats(V).K)) / (Ks[0, 0] * Ks[1, 1])
+
+    def eig(V):
+        return np.linalg.eigvals(system_matrices(V, h, variant=variant, damping=damping,
+                                                 structure=st, aero=ae,
+                                                 apparent_mass=apparent_mass)[0])
+
+    def osc(ev):
+        return ev[np.abs(ev.imag) > 1e-3 * scale]
+
+    def g_osc(V):  # largest real part of the oscillatory modes, scaled
+        o = osc(eig(V))
+        return float(o.real.max()) / scale if o.size else -1.0
+
+    def disc(V):  # discriminant of det(Kt - lam Mt) = 0 in lam = omega^2 (undamped)
+        am = mats(V)
+        Mt, Kt = Mg + am.M, Ks - am.K
+        a2 = np.linalg.det(Mt)
+        a1 = -(Kt[0, 0] * Mt[1, 1] + Kt[1, 1] * Mt[0, 0] - Kt[0, 1] * Mt[1, 0]
+               - Kt[1, 0] * Mt[0, 1])
+        a0 = np.linalg.det(Kt)
+        return float(a1 * a1 - 4 * a2 * a0) / (a1 * a1)
+
+    crossings = []
+    div = [(v, d) for v, d in _roots(detK, grid)]
+    for v, d in div:
+        crossings.append((v, "onset" if d < 0 else "recovery", "real", 0.0))
+    V_div = next((v for v, d in div if d < 0), None)
+    if damping:
+        fl = _roots(g_osc, grid)
+        unstable0 = bool(eig(lo).real.max() > tol)
+    else:
+        fl = [(v, -d) for v, d in _roots(disc, grid)]  # disc + -> - is an onset
+        unstable0 = bool(disc(lo) < 0 or detK(lo) < 0)
+    V_fl = f_fl = None
+    for v, d in fl:
+        o = osc(eig(v))
+        f = float(np.abs(o[np.argmax(o.real)].imag)) / (2 * np.pi) if o.size else 0.0
+        crossings.append((v, "onset" if d > 0 else "recovery", "oscillatory", f))
+        if d > 0 and V_fl is None:
+            V_fl, f_fl = v, f
+    crossings.sort()
+    return StabilityBoundary(variant=variant, h=float(h), V_range=(lo, hi), damping=damping,
+                             apparent_mass=apparent_mass, divergence_speed=V_div,
+                             flutter_speed=V_fl, flutter_frequency=f_fl,
+                             unstable_at_min=unstable0, crossings=tuple(crossings))
+
+
+# ----------------------------------------------------------------------------- slider data
+@dataclass(frozen=True)
+class SliderData:
+    """Eigenvalues and Bode magnitude on a speed grid (for sliders).
+    ``speeds`` [m/s] (nV), ``f_hz`` [Hz] (nf), ``eigenvalues`` complex (nV, 4),
+    ``magnitude_db`` (nV, 2 outputs [w, theta], 2 inputs [alpha, delta_c], nf)."""
+
+    variant: str
+    h: float
+    damping: bool
+    speeds: np.ndarray
+    f_hz: np.ndarray
+    eigenvalues: np.ndarray
+    magnitude_db: np.ndarray
+
+
+def slider_point(V, h=1000.0, *, variant="consistent", damping=True, f_hz=None,
+                 structure=None, aero=None, apparent_mass=False):
+    """(eigenvalues, magnitude_db [2, 2, nf]) at one speed; the live-slider kernel."""
+    if f_hz is None:
+        f_hz = np.logspace(0, np.log10(200.0), 400)
+    abcd = system_matrices(V, h, variant=variant, damping=damping, structure=structure,
+                           aero=aero, apparent_mass=apparent_mass)
+    with np.errstate(divide="ignore"):
+        mag = 20 * np.log10(np.abs(frequency_response(abcd, f_hz)))
+    return eigenvalues(abcd[0]), np.maximum(mag, -400.0)
+
+
+def slider_data(variant="consistent", speeds=None, h=1000.0, *, damping=True, f_hz=None,
+                structure=None, aero=None, apparent_mass=False) -> SliderData:
+    """Precompute :func:`slider_point` on a speed grid (default 20-300 m/s, 29 speeds)."""
+    speeds = np.linspace(20.0, 300.0, 29) if speeds is None else np.asarray(speeds, float)
+    if f_hz is None:
+        f_hz = np.logspace(0, np.log10(200.0), 400)
+    st = _resolve_structure(structure, variant)
+    ae = _resolve_aero(aero, variant)
+    ev, mag = zip(*(slider_point(V, h, variant=variant, damping=damping, f_hz=f_hz,
+                                 structure=st, aero=ae, apparent_mass=apparent_mass)
+                    for V in speeds), strict=True)
+    return SliderData(variant, float(h), damping, speeds, np.asarray(f_hz), np.array(ev),
+                      np.array(mag))
+
+
+# ----------------------------------------------------------------------------- tables
+CITATION_V_VMO = {
+    "V_MO_kcas": 292.0, "M_MO": 0.755,
+    "source": "ASSUMED: Cessna 560 Citation V limits as commonly quoted (FAA TCDS A22CE); "
+              "not verified offline and not given in the dissertation",
+}
+
+
+def vmo_tas(h=1000.0) -> float:
+    """Maximum operating speed as true airspeed [m/s] at ``h`` (CITATION_V_VMO, assumed):
+    292 KCAS taken as equivalent airspeed (compressibility of the calibrated-to-equivalent
+    correction neglected, < 1 % below M 0.5), TAS = EAS sqrt(rho0/rho)."""
+    eas = CITATION_V_VMO["V_MO_kcas"] * 1852.0 / 3600.0
+    return eas * math.sqrt(_density(0.0) / _density(h))
+
+
+def table_5_3(aero=None) -> pd.DataFrame:
+    """Table 5.3 beside ours: strip, y [m], CL_alpha ours and published [1/rad], diff [%]."""
+    from vcwing import data
+
+    ours = _resolve_aero(aero if aero is not None else "vcwing", "printed")
+    pub = data.table("5.3")
+    df = pd.DataFrame({"strip": pub["strip"].to_numpy(), "y": ours.y,
+                       "CL_alpha": ours.cl_alpha, "published": pub["CL_alpha"].to_numpy()})
+    df["diff_pct"] = 100 * (df["CL_alpha"] / df["published"] - 1)
+    df.attrs["units"] = {"y": "m", "CL_alpha": "1/rad", "published": "1/rad", "diff_pct": "%"}
+    return df
+
+
+def table_5_4(aero=None) -> pd.DataFrame:
+    """Table 5.4 beside ours: parameter, ours, published, unit, diff [%]."""
+    ours = _resolve_aero(aero if aero is not None else "vcwing", "printed")
+    pub = published_aero()
+    rows = [(n, getattr(ours, n), getattr(pub, n), u) for n, u in
+            (("a", "m"), ("r", "m"), ("CL_alpha", "1/rad"), ("Cm_alpha", "1/rad"),
+             ("CL_delta_c", "-"))]
+    df = pd.DataFrame(rows, columns=["parameter", "ours", "published", "unit"])
+    df["diff_pct"] = 100 * (df["ours"] / df["published"] - 1)
+    return df
+
+
+def with_inputs(aero: AeroInputs, **changes) -> AeroInputs:
+    """A copy of ``aero`` with fields replaced (e.g. a different a or strip slopes)."""
+    return replace(aero, **changes)
