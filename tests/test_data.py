@@ -216,9 +216,25 @@ def test_copy_loads(b1_copy):
     assert df.shape == (21, 6)
 
 
-def test_wrong_column_name(b1_copy):
-    _edit(b1_copy, "Sea [m^3]", "Sxx [m^3]")
-    with pytest.raises(ValueError, match=r"table_B1.csv.*missing column\(s\) \['Sea'\]"):
+BAD_EDITS = {  # case: (text in the file, replacement, expected message)
+    "wrong column name": ("Sea [m^3]", "Sxx [m^3]",
+                          r"table_B1.csv.*missing column\(s\) \['Sea'\]"),
+    "wrong unit": ("y [m]", "y [mm]", r"column 'y' has unit \[mm\], expected \[m\]"),
+    "non-numeric cell": ("3,1.7619,0.596", "3,1.7619,zero",
+                         r"table_B1.csv: row 3 \(line \d+\), column 'A': non-numeric cell 'zero'"),
+    "empty required cell": ("5,2.8052,0.393", "5,,0.393", r"row 5 .*column 'y': empty cell"),
+    "nan cell": ("5,2.8052,0.393", "5,nan,0.393", r"row 5 .*column 'y': non-finite"),
+    "short row": ("7,3.7313,0.318,0.07926,1.774,", "7,3.7313,0.318",
+                  r"row 7 .*has 3 cells, expected 6"),
+    "non-integer strip": ("\n2,1.1701", "\n2.5,1.1701", r"row 2, column 'strip'.*not an integer"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_EDITS))
+def test_bad_cell_or_header(b1_copy, case):
+    old, new, message = BAD_EDITS[case]
+    _edit(b1_copy, old, new)
+    with pytest.raises(ValueError, match=message):
         data.read_csv(b1_copy, data.schema("B.1"))
 
 
@@ -227,37 +243,6 @@ def test_missing_column(b1_copy):
     b1_copy.write_text("\n".join(l if l.startswith("#") else ",".join(l.split(",")[:-2])
                                  for l in lines))
     with pytest.raises(ValueError, match="missing column"):
-        data.read_csv(b1_copy, data.schema("B.1"))
-
-
-def test_wrong_unit(b1_copy):
-    _edit(b1_copy, "y [m]", "y [mm]")
-    with pytest.raises(ValueError, match=r"column 'y' has unit \[mm\], expected \[m\]"):
-        data.read_csv(b1_copy, data.schema("B.1"))
-
-
-def test_non_numeric_cell(b1_copy):
-    _edit(b1_copy, "3,1.7619,0.596", "3,1.7619,zero")
-    with pytest.raises(ValueError, match=r"table_B1.csv: row 3 \(line \d+\), column 'A': "
-                                         r"non-numeric cell 'zero'"):
-        data.read_csv(b1_copy, data.schema("B.1"))
-
-
-def test_empty_required_cell(b1_copy):
-    _edit(b1_copy, "5,2.8052,0.393", "5,,0.393")
-    with pytest.raises(ValueError, match=r"row 5 .*column 'y': empty cell"):
-        data.read_csv(b1_copy, data.schema("B.1"))
-
-
-def test_nan_cell_rejected(b1_copy):
-    _edit(b1_copy, "5,2.8052,0.393", "5,nan,0.393")
-    with pytest.raises(ValueError, match=r"row 5 .*column 'y': non-finite"):
-        data.read_csv(b1_copy, data.schema("B.1"))
-
-
-def test_short_row(b1_copy):
-    _edit(b1_copy, "7,3.7313,0.318,0.07926,1.774,", "7,3.7313,0.318")
-    with pytest.raises(ValueError, match=r"row 7 .*has 3 cells, expected 6"):
         data.read_csv(b1_copy, data.schema("B.1"))
 
 
