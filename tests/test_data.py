@@ -254,3 +254,10 @@ def test_read_csv_generic_schema(tmp_path):
     df = data.read_csv(f, s)
     assert df["a"].iloc[0] == 1.5 and df.attrs["units"]["a"] == "m"
     assert df.attrs["source"] == "here"
+
+
+def test_with_units_for_display():
+    df = data.with_units(data.table("B.2"))
+    assert list(df.columns) == ["panel [-]", "m [kg]", "Iyy [kg m^2]", "EI [N m^2]",
+                                "GJ [N m^2]"]
+    assert "comment" in data.with_units(data.table("B.2"), comment=True).columns

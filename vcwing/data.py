@@ -31,7 +31,7 @@ import pandas as pd
 
 __all__ = [
     "DATA_DIR", "Column", "Schema", "SCHEMAS", "read_csv", "table", "tables", "schema",
-    "quoted", "quoted_values", "Quoted", "parameter",
+    "quoted", "quoted_values", "Quoted", "parameter", "with_units",
 ]
 
 DATA_DIR = Path(__file__).resolve().parents[1] / "data"
@@ -254,6 +254,17 @@ def table(id: str, *, data_dir=None) -> pd.DataFrame:
     df.attrs = {k: (dict(v) if isinstance(v, dict) else v) for k, v in df.attrs.items()}
     df.attrs["title"] = f"Table {id}: {s.title}"
     return df
+
+
+def with_units(df: pd.DataFrame, *, comment: bool = False) -> pd.DataFrame:
+    """A display copy of a table read by :func:`table`/:func:`read_csv`: column headers
+    ``name [unit]`` again (text columns plain), the ``comment`` column dropped unless
+    ``comment=True``.  For showing published tables in the book."""
+    units = df.attrs.get("units", {})
+    out = df if comment or "comment" not in df else df.drop(columns="comment")
+    out = out.rename(columns={c: f"{c} [{units[c]}]" for c in out.columns if units.get(c)})
+    out.attrs = dict(df.attrs)
+    return out
 
 
 def parameter(id: str, name: str) -> float:
