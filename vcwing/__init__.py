@@ -19,6 +19,9 @@ beam          uniform cantilever references (Sec. 4.2)
 fem           finite-element beam check of the assumed modes
 aeroelastic   aeroelastic state space (Sec. 3.4, 5.3), stability boundaries
 roll          variable camber vs ailerons, roll performance (Sec. 5.2)
+camber_design optimized spanwise camber distributions (Sec. 6.5)
+rcam          the RCAM approach trajectory (Appendix F)
+scorecard     the reproduction scorecard of chapter 6
 interactive   kernel-free plotly sliders and live ipywidgets versions
 """
 
@@ -28,7 +31,8 @@ __version__ = "0.1.0"
 
 _SUBMODULES = {
     "data", "atmosphere", "camber", "geometry", "citation", "vlm", "trim", "sections",
-    "structure", "beam", "fem", "aeroelastic", "roll", "interactive", "scorecard", "rcam",
+    "structure", "beam", "fem", "aeroelastic", "roll", "camber_design", "interactive", "scorecard",
+    "rcam",
 }
 # Top-level conveniences: name -> (module, attribute)
 _ALIASES = {
