@@ -32,7 +32,8 @@ import pandas as pd
 
 __all__ = [
     "naca4_thickness", "profile", "section_properties", "strip_properties",
-    "unit_area", "implied_chords", "strip_static_moment", "METHODS",
+    "unit_area", "implied_chords", "strip_static_moment", "METHODS", "table_b1_ratios",
+    "fit_eq_b1",
 ]
 
 METHODS = ("dissertation", "polygon")
@@ -187,3 +188,65 @@ def strip_static_moment(first_moment, mass, width):
     _positive_array("mass", m)
     _positive_array("width", b)
     return m * b * q
+
+
+def table_b1_ratios(chords=None):
+    """Per-strip ratios of Table B.1/B.2 that reveal how Appendix B was computed.
+
+    Columns: y, A, chord_implied (exact 12 % NACA 23012 area, :func:`implied_chords`),
+    width b (strip edges from the centroids), J_c4 = J / c^4, Sea_mbc3 = Sea / (m b c^3)
+    with c = chord_implied, and, if ``chords`` (e.g. the Tornado strip chords) is given,
+    chord and chord_ratio = chord_implied / chord.  Constant J_c4 and Sea_mbc3 down the
+    span mean a fixed elastic-axis chord fraction and the m_i b_i factor of Eq B.7.
+    """
+    from vcwing import data, structure
+
+    b1, b2 = data.table("B.1"), data.table("B.2")
+    y = b1["y"].to_numpy()
+    c = implied_chords(b1["A"].to_numpy(), n_trapezoids=400, spacing="cosine")
+    b = np.diff(structure.strip_edges(y))
+    df = pd.DataFrame({"y": y, "A": b1["A"], "chord_implied": c, "width": b,
+                       "J_c4": b1["J"] / c**4,
+                       "Sea_mbc3": b1["Sea"] / (b2["m"].to_numpy() * b * c**3)},
+                      index=b1["strip"])
+    if chords is not None:
+        ch = _positive_array("chords", chords)
+        if ch.size != len(df):
+            raise ValueError(f"mismatched strip arrays: chords has {ch.size}, Table B.1 "
+                             f"{len(df)} strips")
+        df["chord"] = ch
+        df["chord_ratio"] = c / ch
+    return df
+
+
+def fit_eq_b1(A_c2, J_c4, Q_c3, *, n_trapezoids=(10, 20, 25, 50, 100),
+              spacings=("uniform", "cosine"), ea_fractions=None,
+              ea_heights=(None, 0.0), method="dissertation", fit_chord=False, best=5):
+    """Grid search for the Eq B.1-B.7 settings behind given per-chord targets
+    A / c^2, J / c^4 and (absolute or signed) Q / c^3.
+
+    For every number of trapezoids, spacing, EA chord fraction d/c and EA height (on the
+    mean line, ``None``, or on the chord line, ``0.0``) the section of unit chord is
+    computed; with ``fit_chord=True`` a chord factor f = sqrt(A_c2 / A) is fitted so that
+    A matches exactly and J, Q are compared as J f^4, Q f^3 (the "chords are too short"
+    hypothesis).  Returns the ``best`` rows by rms relative residual with columns
+    n_trapezoids, spacing, ea_fraction, ea_height, chord_factor, A_ratio, J_ratio,
+    Q_ratio, rms.  ``ea_fractions`` defaults to 0.200, 0.205, ..., 0.595.
+    """
+    if ea_fractions is None:
+        ea_fractions = np.arange(0.20, 0.60, 0.005)
+    rows = []
+    for n in n_trapezoids:
+        for sp in spacings:
+            for eh in ea_heights:
+                for fd in ea_fractions:
+                    p = section_properties(1.0, ea_fraction=fd, ea_height=eh, method=method,
+                                           n_trapezoids=n, spacing=sp)
+                    f = np.sqrt(A_c2 / p["A"]) if fit_chord else 1.0
+                    r = (p["A"] * f**2 / A_c2, p["J"] * f**4 / J_c4, p["Q"] * f**3 / Q_c3)
+                    rms = float(np.sqrt(np.mean((np.array(r) - 1) ** 2)))
+                    rows.append((n, sp, round(float(fd), 4),
+                                 "mean line" if eh is None else "chord line", f, *r, rms))
+    cols = ["n_trapezoids", "spacing", "ea_fraction", "ea_height", "chord_factor", "A_ratio",
+            "J_ratio", "Q_ratio", "rms"]
+    return pd.DataFrame(rows, columns=cols).nsmallest(best, "rms").reset_index(drop=True)

@@ -45,7 +45,7 @@ import numpy as np
 __all__ = [
     "BETA_S", "WingStrips", "GeneralizedMatrices", "bending_mode", "torsion_mode",
     "exhaustion_sum", "integrate", "generalized_matrices", "wing_strips", "uniform_strips",
-    "wing_matrices", "beam_matrices", "strip_edges", "PRESETS",
+    "wing_matrices", "beam_matrices", "strip_edges", "PRESETS", "option_study",
 ]
 
 BETA_S = 1.875104
@@ -452,3 +452,24 @@ def beam_matrices(preset="dissertation", *, mass_per_length=None, **overrides):
                         GJ=p["GJ"] * np.ones_like(y), Sea=p["Sea"] * scale,
                         semispan=p["semispan"], name="beam")
     return generalized_matrices(strips, **opts)
+
+
+def option_study(kind="wing"):
+    """Effect of each hidden choice: the dissertation preset, each option switched alone to
+    its consistent value, and the consistent preset, for ``kind`` "wing" or "beam".
+    Columns M, I_theta, S, k_w, k_theta and the coupled frequencies f_bending, f_torsion
+    [Hz] (bending- and torsion-dominated modes)."""
+    import pandas as pd
+
+    _choice("kind", kind, ("wing", "beam"))
+    func = wing_matrices if kind == "wing" else beam_matrices
+    cases = {"dissertation": {}}
+    for key, value in PRESETS["consistent"].items():
+        cases[f"{key}={value}"] = {key: value}
+    cases["consistent"] = None
+    rows = {}
+    for name, over in cases.items():
+        g = func("consistent") if over is None else func("dissertation", **over)
+        fb, ft = g.natural_frequencies()
+        rows[name] = {**g.as_dict(), "f_bending": fb, "f_torsion": ft}
+    return pd.DataFrame(rows).T
