@@ -26,6 +26,12 @@ html:
   use_multitoc_numbering: true
 
 sphinx:
+  # offline book (engineer B): MathJax 3 served from the book, plotly.js from the plotly
+  # package, build fails if a page fetches from another host (book/_ext/vcwing_offline.py)
+  extra_extensions:
+    - sphinx-mathjax-offline
+  local_extensions:
+    vcwing_offline: book/_ext
   config:
     # no widget/require.js scripts from CDNs (see shared notes: offline book)
     nb_ipywidgets_js: {}

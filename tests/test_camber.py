@@ -314,3 +314,16 @@ def test_actuated_parameters_eq_3_5():
     assert (par.p, par.k) == (cb.NACA23012.p, cb.NACA23012.k)
     with pytest.raises(ValueError, match="parameter"):
         cb.actuated_parameters(0.5, "q")
+
+
+def test_thickness_and_profile():
+    """NACA 00t thickness: maximum t at x = 0.30 (to 0.1 %); profile encloses the mean line."""
+    yt = cb.naca_thickness(X, 0.12)
+    assert 2 * yt.max() == pytest.approx(0.12, rel=1e-3)
+    assert X[np.argmax(yt)] == pytest.approx(0.30, abs=0.01)
+    assert cb.naca_thickness(1.0, 0.12, closed_te=True) == pytest.approx(0, abs=1e-4)
+    xu, zu, xl, zl = cb.naca5_profile(X, 0.12)
+    assert np.allclose(0.5 * (xu + xl), X) and np.allclose(0.5 * (zu + zl), cb.naca5_camber(X))
+    assert np.all(zu >= zl)
+    with pytest.raises(ValueError, match="t "):
+        cb.naca_thickness(X, 0.0)

@@ -62,7 +62,7 @@ __all__ = [
     "naca5_camber", "naca5_slope", "naca5_max_camber_position", "naca5_parameters",
     "actuated_parameters", "check_delta_k", "delta_k_limits", "spanwise_delta_k",
     "flap_camber", "flap_slope", "flap_geometry", "mean_line", "mean_line_slope",
-    "max_camber", "flap_deflection_for_max_camber",
+    "max_camber", "flap_deflection_for_max_camber", "naca_thickness", "naca5_profile",
 ]
 
 FORMS = ("standard", "printed")
@@ -291,6 +291,37 @@ def naca5_slope(x, delta_k=0.0, *, p=None, m=None, k=None, form="standard",
                 limit="published"):
     """Slope dz/dx of the 5-digit mean line (Eq 3.6a/b), same arguments as naca5_camber."""
     return _naca5(x, delta_k, p, m, k, form, limit)[1]
+
+
+def naca_thickness(x, t=0.12, *, closed_te=False):
+    """Half-thickness y_t(x) of the NACA 4-/5-digit sections [chord fraction].
+
+    y_t = 5 t (0.2969 sqrt(x) - 0.1260 x - 0.3516 x^2 + 0.2843 x^3 - 0.1015 x^4), Abbott &
+    von Doenhoff (1959) Sec. 6.4 (the 5-digit sections share the 4-digit thickness,
+    Sec. 3.2.2); ``closed_te=True`` uses -0.1036 x^4 (zero trailing-edge thickness).
+    t: maximum thickness [chord fraction], 0 < t < 0.5.  Ignored by the VLM (Sec. 3.2.2).
+    """
+    x = _check_x(x)
+    t = float(_finite("t", t))
+    if not 0.0 < t < 0.5:
+        raise ValueError(f"t (thickness/chord) must lie in (0, 0.5), got {t!r}")
+    a4 = -0.1036 if closed_te else -0.1015
+    return 5 * t * (0.2969 * np.sqrt(x) - 0.1260 * x - 0.3516 * x**2 + 0.2843 * x**3
+                    + a4 * x**4)
+
+
+def naca5_profile(x, t=0.12, delta_k=0.0, *, form="standard", closed_te=False, **params):
+    """Upper and lower surfaces of a NACA 230xx section (Figure 3.4).
+
+    Thickness applied normal to the mean line (Abbott & von Doenhoff): returns
+    ``(xu, zu, xl, zl)`` [chord fractions] at the stations x of the mean line.
+    """
+    zc = naca5_camber(x, delta_k, form=form, **params)
+    theta = np.arctan(naca5_slope(x, delta_k, form=form, **params))
+    yt = naca_thickness(x, t, closed_te=closed_te)
+    x = _check_x(x)
+    return (x - yt * np.sin(theta), zc + yt * np.cos(theta),
+            x + yt * np.sin(theta), zc - yt * np.cos(theta))
 
 
 # --------------------------------------------------------------------------- limits

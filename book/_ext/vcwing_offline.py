@@ -1,0 +1,143 @@
+"""Sphinx extension: keep the vcwing book self-contained (no request to any other host).
+
+- Copies the installed plotly package's own ``plotly.min.js`` into the build
+  (``_static/vcwing/plotly.min.js``) and loads it, synchronously in ``<head>``, only on
+  pages whose body holds a plotly figure (``vcwing.interactive.show`` emits a ``text/html``
+  part made with ``include_plotlyjs=False``).  The JS always matches the Python package.
+- myst-nb warns "skipping unknown output mime type" for plotly's JSON part even when the
+  same output has the ``text/html`` part that the book shows; that one message is
+  filtered, and instead every notebook is checked for plotly outputs *without* a
+  ``text/html`` part (``fig.show()`` under plotly >= 6), which would vanish from the book:
+  those get a warning that names the cell.
+- After the build, scans every HTML page for scripts, stylesheets, images, iframes or
+  fonts referenced from another host and fails the build if it finds any
+  (``vcwing_offline_strict = False`` in the Sphinx config turns that into warnings).
+  Plain links (``<a href>``) are not requests and are allowed.
+
+MathJax is served locally by the ``sphinx-mathjax-offline`` extension (MathJax 3, its
+CHTML fonts included), registered next to this one in ``_config.yml``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging as _pylogging
+import re
+from pathlib import Path
+
+from sphinx.errors import ExtensionError
+from sphinx.util import logging
+from sphinx.util.fileutil import copy_asset_file
+
+logger = logging.getLogger(__name__)
+
+PLOTLY_JS = "vcwing/plotly.min.js"  # relative to _static
+PLOTLY_MIME = "application/vnd.plotly.v1+json"
+PLOTLY_MARKER = 'class="plotly-graph-div"'
+# attributes that make the browser fetch something when the page loads
+_FETCH = re.compile(
+    r"""<(script|img|iframe|source|video|audio|embed)\b[^>]*?\bsrc\s*=\s*["']([^"']+)["']"""
+    r"""|<link\b[^>]*?\bhref\s*=\s*["']([^"']+)["'][^>]*>"""
+    r"""|url\(\s*["']?((?:https?:)?//[^)"']+)""",
+    re.IGNORECASE,
+)
+_LINK_REL_FETCH = re.compile(r"""\brel\s*=\s*["'][^"']*(stylesheet|preload|icon|modulepreload|"""
+                             r"""prefetch|preconnect|dns-prefetch)""", re.IGNORECASE)
+
+
+def plotly_js_source() -> Path:
+    import plotly
+
+    path = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+    if not path.is_file():
+        raise ExtensionError(f"plotly.min.js not found in the plotly package: {path}")
+    return path
+
+
+def copy_plotly(app):
+    if app.builder.format != "html":
+        return
+    dest = Path(app.outdir) / "_static" / Path(PLOTLY_JS).parent
+    dest.mkdir(parents=True, exist_ok=True)
+    copy_asset_file(str(plotly_js_source()), str(dest))
+
+
+def add_plotly_to_page(app, pagename, templatename, context, doctree):
+    if PLOTLY_MARKER in context.get("body", ""):
+        app.builder.add_js_file(PLOTLY_JS, priority=300)
+
+
+def _is_external(url: str) -> bool:
+    return bool(re.match(r"^(?:[a-z][a-z0-9+.-]*:)?//", url, re.IGNORECASE)) and not re.match(
+        r"^(?:https?:)?//(?:localhost|127\.0\.0\.1)(?::\d+)?/", url, re.IGNORECASE)
+
+
+def external_fetches(html: str) -> list[str]:
+    """URLs on another host that a browser would fetch when loading this HTML."""
+    found = []
+    for match in _FETCH.finditer(html):
+        tag, src, href, css_url = match.groups()
+        if href is not None:
+            if not _LINK_REL_FETCH.search(match.group(0)):
+                continue  # e.g. rel="canonical": not fetched
+            url = href
+        else:
+            url = src or css_url
+        if url and _is_external(url):
+            found.append(url)
+    return found
+
+
+def check_offline(app, exc):
+    if exc is not None or app.builder.format != "html":
+        return
+    outdir = Path(app.outdir)
+    problems = {}
+    for page in sorted(outdir.rglob("*.html")):
+        urls = external_fetches(page.read_text(encoding="utf-8", errors="replace"))
+        if urls:
+            problems[str(page.relative_to(outdir))] = sorted(set(urls))
+    if not problems:
+        logger.info("vcwing_offline: no page fetches anything from another host")
+        return
+    text = "; ".join(f"{p}: {', '.join(u)}" for p, u in problems.items())
+    if app.config.vcwing_offline_strict:
+        raise ExtensionError(f"pages fetch from other hosts (the book must be offline): {text}")
+    logger.warning("vcwing_offline: pages fetch from other hosts: %s", text)
+
+
+class _PlotlyMimeFilter(_pylogging.Filter):
+    """Drop myst-nb's 'unknown mime type' warning for plotly JSON (checked separately)."""
+
+    def filter(self, record):
+        return f"unknown output mime type: {PLOTLY_MIME}" not in record.getMessage()
+
+
+def check_plotly_outputs(app, doctree):
+    """Warn about plotly outputs that have no text/html part (they vanish from the book)."""
+    path = Path(app.env.doc2path(app.env.docname))
+    if path.suffix != ".ipynb":
+        return
+    try:
+        nb = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return
+    for i, cell in enumerate(nb.get("cells", [])):
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            if PLOTLY_MIME in data and "text/html" not in data:
+                logger.warning(
+                    "%s: cell %d shows a plotly figure without a text/html part; it vanishes "
+                    "from the book: display it with vcwing.interactive.show(fig)", path, i,
+                    type="vcwing", subtype="plotly")
+
+
+def setup(app):
+    for handler in _pylogging.getLogger("sphinx").handlers:
+        handler.addFilter(_PlotlyMimeFilter())
+    app.connect("doctree-read", check_plotly_outputs)
+    app.add_config_value("vcwing_offline_strict", True, "html")
+    app.connect("builder-inited", copy_plotly)
+    app.connect("html-page-context", add_plotly_to_page)
+    app.connect("build-finished", check_offline, priority=900)
+    return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}
