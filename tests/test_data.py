@@ -261,3 +261,11 @@ def test_with_units_for_display():
     assert list(df.columns) == ["panel [-]", "m [kg]", "Iyy [kg m^2]", "EI [N m^2]",
                                 "GJ [N m^2]"]
     assert "comment" in data.with_units(data.table("B.2"), comment=True).columns
+
+
+def test_table_5_4_distances_on_the_wing_mac():
+    """a and r of Table 5.4 are the quarter- and three-quarter-chord points of the Table C.1
+    MAC measured from the elastic axis x_W = 0 (Sec. 3.1)."""
+    x_le, c = data.parameter("C.1", "x_mac_w"), data.parameter("C.1", "c_w")
+    assert data.parameter("5.4", "a") == pytest.approx(-(x_le + 0.25 * c), abs=5e-4)
+    assert data.parameter("5.4", "r") == pytest.approx(x_le + 0.75 * c, abs=5e-4)
