@@ -205,10 +205,10 @@ def table_b1_ratios(chords=None):
     y = b1["y"].to_numpy()
     c = implied_chords(b1["A"].to_numpy(), n_trapezoids=400, spacing="cosine")
     b = np.diff(structure.strip_edges(y))
-    df = pd.DataFrame({"y": y, "A": b1["A"], "chord_implied": c, "width": b,
-                       "J_c4": b1["J"] / c**4,
-                       "Sea_mbc3": b1["Sea"] / (b2["m"].to_numpy() * b * c**3)},
-                      index=b1["strip"])
+    A, J, Sea, m = (t[k].to_numpy() for t, k in ((b1, "A"), (b1, "J"), (b1, "Sea"), (b2, "m")))
+    df = pd.DataFrame({"y": y, "A": A, "chord_implied": c, "width": b, "J_c4": J / c**4,
+                       "Sea_mbc3": Sea / (m * b * c**3)},
+                      index=pd.Index(b1["strip"].to_numpy(), name="strip"))
     if chords is not None:
         ch = _positive_array("chords", chords)
         if ch.size != len(df):
