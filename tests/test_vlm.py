@@ -1,0 +1,97 @@
+"""Vortex-lattice verification against published cases and symmetry/linearity checks."""
+
+import math
+
+import numpy as np
+import pytest
+
+import vcwing
+from vcwing import vlm
+from vcwing.geometry import single_wing
+
+STATE = vlm.FlightState(alpha=math.radians(2.0), V=20.0, h=0.0, rho=1.225)
+
+
+def cl_alpha(ac, **kw):
+    a = math.radians(1.0)
+    return vlm.solve(ac, STATE.with_(alpha=a), **kw).CL / a
+
+
+def test_bertin_smith_swept_wing():
+    """Bertin & Smith (Aerodynamics for Engineers, Example 7.2): 45 deg swept (quarter
+    chord), AR 5, taper 1, 4 spanwise horseshoes per semispan, one chordwise:
+    CL_alpha = 0.0601 /deg = 3.443 /rad."""
+    ac = single_wing(span=5.0, root_chord=1.0, sweep=math.radians(45.0), n_span=4, n_chord=1)
+    assert cl_alpha(ac) == pytest.approx(3.443, rel=2e-3)
+
+
+def test_high_aspect_ratio_limit_and_trefftz_drag():
+    """Elliptic-wing limits: CL_alpha -> 2 pi AR/(AR + 2) for large AR (within 3 % for a
+    rectangular AR 40 wing), 2 pi for AR -> infinity; near-field and Trefftz drags agree
+    and give e = CL^2/(pi AR CD_i) close to 1 for a taper-0.4 wing."""
+    big = single_wing(span=1000.0, root_chord=1.0, n_span=200, n_chord=1,
+                      span_spacing="cosine")
+    assert cl_alpha(big) == pytest.approx(2 * math.pi * 1000 / 1002, rel=5e-3)
+    ac = single_wing(span=40.0, root_chord=1.0, n_span=100, n_chord=2, span_spacing="cosine")
+    assert cl_alpha(ac) == pytest.approx(2 * math.pi * 40 / 42, rel=0.03)
+    s = vlm.solve(single_wing(span=8.0, root_chord=1.0, taper=0.4, n_span=40, n_chord=4,
+                              span_spacing="cosine"), STATE)
+    assert s.CD == pytest.approx(s.CD_trefftz, rel=0.02)
+    assert 0.95 < s.e_oswald < 1.01  # Trefftz sum on a finite lattice: e to within 1 %
+
+
+def test_prandtl_lifting_line_rectangular():
+    """Prandtl lifting line for a rectangular AR 8 wing (a0 = 2 pi, Glauert series) gives
+    CL_alpha = 4.83 /rad; lifting-surface (vortex-lattice) results lie a few percent below
+    (the 3/4-chord collocation removes the lifting-line's unit chord-to-span assumption):
+    within 6 %."""
+    ac = single_wing(span=8.0, root_chord=1.0, n_span=40, n_chord=4)
+    assert cl_alpha(ac) == pytest.approx(4.83, rel=0.06)
+
+
+def test_symmetric_flight_has_no_lateral_coefficients():
+    ac = vcwing.citation_v()
+    s = vlm.solve(ac, vlm.FlightState(alpha=0.15, V=58.0, h=1000.0, delta_e=-0.1))
+    assert abs(s.CY) < 1e-12 and abs(s.Cl) < 1e-12 and abs(s.Cn) < 1e-12
+
+
+@pytest.mark.parametrize("name,value", [("delta_a", 0.1), ("delta_c", 1.0), ("p", 0.2)])
+def test_roll_antisymmetric(name, value):
+    ac = vcwing.citation_v()
+    base = vlm.FlightState(alpha=0.1, V=58.0, h=1000.0)
+    plus = vlm.solve(ac, base.with_(**{name: value}))
+    minus = vlm.solve(ac, base.with_(**{name: -value}))
+    assert abs(plus.Cl) > 1e-3
+    assert plus.Cl == pytest.approx(-minus.Cl, rel=1e-9, abs=1e-12)
+    assert plus.CL == pytest.approx(minus.CL, rel=1e-9)
+
+
+def test_linear_in_small_angles():
+    ac = single_wing(span=8.0, root_chord=1.0, n_span=10, n_chord=3)
+    c1 = vlm.solve(ac, STATE.with_(alpha=1e-3)).CL
+    c2 = vlm.solve(ac, STATE.with_(alpha=2e-3)).CL
+    assert c2 == pytest.approx(2 * c1, rel=1e-5)
+
+
+def test_convergence_under_refinement():
+    vals = [cl_alpha(single_wing(span=8.0, root_chord=1.0, taper=0.5, n_span=n, n_chord=m))
+            for n, m in ((8, 2), (16, 4), (32, 8))]
+    # monotone, at least first-order convergence (the tip singularity limits the order)
+    assert vals[0] > vals[1] > vals[2]
+    assert abs(vals[2] - vals[1]) < 0.7 * abs(vals[1] - vals[0])
+
+
+def test_bad_input():
+    ac = vcwing.citation_v()
+    with pytest.raises(ValueError, match="V"):
+        vlm.FlightState(alpha=0.1, V=0.0)
+    with pytest.raises(ValueError, match="alpha"):
+        vlm.FlightState(alpha=math.nan, V=10.0)
+    with pytest.raises(ValueError, match="delta_e"):
+        vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0, delta_e=math.radians(-30)))
+    with pytest.raises(ValueError, match="delta_r"):
+        vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0, delta_r=math.radians(23)))
+    with pytest.raises(ValueError, match="delta_c"):
+        vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0, delta_c=3.0))
+    with pytest.raises(ValueError, match="delta_k"):
+        vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0), delta_k=np.zeros(3))

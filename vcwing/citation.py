@@ -1,0 +1,175 @@
+"""The Cessna Citation V vortex-lattice model (Appendices A, C, D; Sec. 3.2.1, 4.1).
+
+:func:`citation_v` builds the :class:`~vcwing.geometry.Aircraft` from
+``data/citation_v.csv``, where every number carries its source (Figure A.1/A.2, Tables
+C.1-C.3, D.1, Sec. 4.1) or is marked as an assumption with its reason:
+
+* wing: five partitions (spans, tapers and spanwise panel counts of Figure A.2), 10
+  chordwise panels (Sec. 4.1.2), 4 deg dihedral, incidence 3.167 deg at the root and
+  -0.867 deg at the tip, linear in span between them (assumption), a straight leading
+  edge from the apex through the MAC leading edge of Table C.1 (assumption: sweep not
+  printed), NACA 230 mean line with the variable-camber law of Eq 3.10, 0.32 c ailerons on
+  the 4th partition;
+* horizontal tail with a 0.295 c elevator, vertical tail (quarter-chord sweep 41.8 deg)
+  with a 0.351 c rudder, horizontal and vertical fuselage plates (Tornado's fuselage
+  model, Sec. 3.2.1) and an engine/pylon plate; their panel counts partly assumed.
+
+Reference quantities S = 34.002 m^2, c = 2.032 m, b = 17.02 m (Table C.1); moments about
+the CG (-0.347, 0, 0.258) m (Table D.1).  Wing frame (x aft, y right, z up).
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from .data import Column, Schema, read_csv
+from .geometry import Aircraft, ControlSurface, Partition, Surface, VariableCamber
+
+GEOMETRY_FILE = Path(__file__).resolve().parents[1] / "data" / "citation_v.csv"
+SCHEMA = Schema("citation_v.csv", "Cessna Citation V vortex-lattice geometry", (
+    Column("item", numeric=False), Column("parameter", numeric=False),
+    Column("value", unit="see unit"), Column("unit", numeric=False),
+    Column("source", numeric=False), Column("confidence", numeric=False),
+    Column("comment", numeric=False, nullable=True)))
+
+
+@lru_cache(maxsize=4)
+def _read(path: str):
+    return read_csv(path, SCHEMA)
+
+
+def geometry_table(path=None):
+    """The geometry input file as a DataFrame (item, parameter, value, unit, source,
+    confidence, comment)."""
+    return _read(str(path or GEOMETRY_FILE)).copy()
+
+
+class _Params:
+    def __init__(self, df, path):
+        self._v = {(r.item, r.parameter): (float(r.value), r.unit) for r in df.itertuples()}
+        self.path = path
+
+    def __call__(self, item, parameter):
+        try:
+            v, unit = self._v[(item, parameter)]
+        except KeyError:
+            raise ValueError(f"{self.path}: missing parameter {item}.{parameter}") from None
+        return math.radians(v) if unit == "deg" else v
+
+    def count(self, item, parameter):
+        v = self(item, parameter)
+        if v != int(v) or v < 1:
+            raise ValueError(f"{self.path}: {item}.{parameter} must be a positive integer, "
+                             f"got {v}")
+        return int(v)
+
+    def items(self, prefix):
+        return sorted({i for i, _ in self._v if i.startswith(prefix)})
+
+    def point(self, item):
+        return tuple(self(item, f"apex_{k}") for k in "xyz")
+
+
+def _limits(P, item):
+    return (P(item, "min"), P(item, "max"))
+
+
+def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0,
+               fuselage: bool = True, engine: bool = True, tails: bool = True,
+               camber: bool = True, camber_form: str = "standard") -> Aircraft:
+    """The Citation V lattice of Appendix A.
+
+    Parameters
+    ----------
+    path : geometry file (default ``data/citation_v.csv``).
+    span_factor, chord_factor : multiply the wing's spanwise / chordwise panel counts
+        (discretization studies, Figure 4.2); the other surfaces keep theirs.
+    fuselage, engine, tails : include the fuselage plates, the engine/pylon plate and the
+        tails (Sec. 3.2.1 includes all; switch off for component build-ups).
+    camber : NACA 230 mean line on the wing (False: flat plate wing).
+    camber_form : "standard" (Abbott & von Doenhoff) or "printed" (Eq 3.4 as printed);
+        see :mod:`vcwing.camber`.
+    """
+    path = Path(path) if path is not None else GEOMETRY_FILE
+    P = _Params(_read(str(path)), path)
+    parts_items = P.items("wing.p")
+    spans = [P(i, "span") for i in parts_items]
+    total = sum(spans)
+    ir, it = P("wing", "incidence_root"), P("wing", "incidence_tip")
+    if P("wing", "twist_law") != 0:
+        raise ValueError(f"{path}: wing.twist_law must be 0 (linear), got "
+                         f"{P('wing', 'twist_law')}")
+    edges = np.concatenate([[0.0], np.cumsum(spans)]) / total
+    inc = ir + (it - ir) * edges
+    ail_part = P.count("aileron", "partition")
+    if not 1 <= ail_part <= len(spans):
+        raise ValueError(f"{path}: aileron.partition must be in 1..{len(spans)}, got "
+                         f"{ail_part}")
+    aileron = ControlSurface("aileron", "delta_a", P("aileron", "chord_fraction"),
+                             antisymmetric=True, limits=_limits(P, "aileron"))
+    n_chord = max(2, round(P.count("wing", "n_chord") * chord_factor))
+    wing_parts = []
+    for k, item in enumerate(parts_items):
+        wing_parts.append(Partition(
+            span=spans[k], taper=P(item, "taper"), sweep=P("wing", "sweep_le"),
+            sweep_chord=0.0, dihedral=P("wing", "dihedral"),
+            incidence=(float(inc[k]), float(inc[k + 1])),
+            camber="naca230" if camber else "flat", variable_camber=camber,
+            n_span=max(1, round(P.count(item, "n_span") * span_factor)), n_chord=n_chord,
+            controls=(aileron,) if k + 1 == ail_part else ()))
+    surfaces = [Surface("wing", P.point("wing"), P("wing", "root_chord"), tuple(wing_parts))]
+    if tails:
+        elevator = ControlSurface("elevator", "delta_e", P("elevator", "chord_fraction"),
+                                  limits=_limits(P, "elevator"))
+        ih = P("htail", "incidence")
+        surfaces.append(Surface("htail", P.point("htail"), P("htail", "root_chord"), (
+            Partition(span=P("htail", "span"), taper=P("htail", "taper"),
+                      sweep=P("htail", "sweep_le"), sweep_chord=0.0,
+                      dihedral=P("htail", "dihedral"), incidence=(ih, ih),
+                      n_span=P.count("htail", "n_span"), n_chord=P.count("htail", "n_chord"),
+                      controls=(elevator,)),)))
+        # rudder: positive input = trailing edge left (Sec. 3.1); the fin normal points
+        # left (-y), so a positive flap deflection (trailing edge towards -normal) moves the
+        # trailing edge right: gain -1.
+        rudder = ControlSurface("rudder", "delta_r", P("rudder", "chord_fraction"),
+                                gain=-1.0, limits=_limits(P, "rudder"))
+        surfaces.append(Surface("vtail", P.point("vtail"), P("vtail", "root_chord"), (
+            Partition(span=P("vtail", "span"), taper=P("vtail", "taper"),
+                      sweep=P("vtail", "sweep_qc"), sweep_chord=0.25,
+                      dihedral=math.pi / 2, n_span=P.count("vtail", "n_span"),
+                      n_chord=P.count("vtail", "n_chord"), controls=(rudder,)),),
+            mirrored=False))
+    if fuselage:
+        span_h = P("fuselage_h", "span")
+        surfaces.append(Surface("fuselage_h", P.point("fuselage_h"),
+                                P("fuselage_h", "root_chord"), (
+            Partition(span=span_h, taper=P("fuselage_h", "taper"),
+                      sweep=math.atan2(P("fuselage_h", "le_offset"), span_h), sweep_chord=0.0,
+                      n_span=P.count("fuselage_h", "n_span"),
+                      n_chord=P.count("fuselage_h", "n_chord")),)))
+        surfaces.append(Surface("fuselage_v", P.point("fuselage_v"),
+                                P("fuselage_v", "root_chord"), (
+            Partition(span=P("fuselage_v", "height"), sweep_chord=0.0, dihedral=math.pi / 2,
+                      n_span=P.count("fuselage_v", "n_span"),
+                      n_chord=P.count("fuselage_v", "n_chord")),), mirrored=False))
+    if engine:
+        surfaces.append(Surface("engine", P.point("engine"), P("engine", "root_chord"), (
+            Partition(span=P("engine", "span"), n_span=P.count("engine", "n_span"),
+                      n_chord=P.count("engine", "n_chord")),)))
+    vc = VariableCamber(P("variable_camber", "b0"), P("variable_camber", "bf"),
+                        limits=_limits(P, "variable_camber")) if camber else None
+    return Aircraft(surfaces=tuple(surfaces), S=P("reference", "S"), c=P("reference", "c"),
+                    b=P("reference", "b"), cg=(P("cg", "x"), P("cg", "y"), P("cg", "z")),
+                    variable_camber=vc, camber_form=camber_form, name="Cessna Citation V",
+                    notes={"mass": P("mass", "m"), "x_mac": P("reference", "x_mac"),
+                           "y_mac": P("reference", "y_mac"), "source": str(path)})
+
+
+def mass(path=None) -> float:
+    """Design maximum landing mass [kg] (Table D.1) from the geometry file."""
+    p = Path(path) if path is not None else GEOMETRY_FILE
+    return _Params(_read(str(p)), p)("mass", "m")

@@ -1,0 +1,378 @@
+"""Lifting-surface geometry: partitions, control surfaces and reference quantities.
+
+The description follows Tornado (Melin, 2000) and the dissertation's Sec. 3.2.1 and
+Appendix A: a :class:`Surface` starts at an apex and is made of :class:`Partition` s
+placed end to end, each with its own span, taper, sweep, dihedral, incidence at each
+end, camber line, panel counts and spacing; a surface is mirrored about the aircraft
+plane of symmetry (wing, horizontal tail) or single sided (vertical tail).  Control
+surfaces (:class:`ControlSurface`) are plain flaps behind a hinge line at a chord
+fraction, over a spanwise extent of one partition, deflected symmetrically or
+antisymmetrically by one of the aircraft inputs ``delta_e``, ``delta_a``, ``delta_r``.
+:class:`Aircraft` collects the surfaces with the reference quantities (S, c, b) and the
+moment reference point (CG).
+
+Axes: the wing frame of Sec. 3.1 -- x aft, y towards the right wing tip, z up, metres,
+origin at the Tuzcu (2001) wing origin (Appendix A).  Angles are radians.  Spans are
+measured in the partition plane (the projected span is ``span * cos(dihedral)``).
+
+Example
+-------
+>>> from vcwing.geometry import Surface, Partition
+>>> wing = Surface("wing", apex=(0, 0, 0), root_chord=1.0,
+...                partitions=(Partition(span=2.5, taper=1.0, n_span=10, n_chord=4),))
+>>> round(wing.area, 6), round(wing.span, 6)
+(5.0, 5.0)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+CONTROL_INPUTS = ("delta_e", "delta_a", "delta_r")
+SPACINGS = ("linear", "cosine", "halfcosine")
+CAMBERS = ("flat", "naca230")
+
+
+def _check_finite(name, value):
+    arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return arr
+
+
+def _check_positive(name, value):
+    _check_finite(name, value)
+    if not value > 0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+
+
+def _check_count(name, value):
+    if not isinstance(value, (int, np.integer)) or value < 1:
+        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+
+
+def spacing(n: int, kind: str = "linear") -> np.ndarray:
+    """Node fractions 0..1 of ``n`` intervals: ``linear``, ``cosine`` (fine at both ends)
+    or ``halfcosine`` (fine at the outer end, Tornado's spanwise half-cosine)."""
+    _check_count("n", n)
+    s = np.linspace(0.0, 1.0, n + 1)
+    if kind == "linear":
+        return s
+    if kind == "cosine":
+        return 0.5 * (1.0 - np.cos(np.pi * s))
+    if kind == "halfcosine":
+        return np.sin(0.5 * np.pi * s)
+    raise ValueError(f"spacing must be one of {SPACINGS}, got {kind!r}")
+
+
+@dataclass(frozen=True)
+class ControlSurface:
+    """A plain trailing-edge flap on one partition.
+
+    Parameters
+    ----------
+    name : label ("aileron", "elevator", "rudder").
+    input : aircraft input that deflects it: "delta_e", "delta_a" or "delta_r".
+    chord_fraction : flap chord / local chord (hinge at ``1 - chord_fraction``).
+    eta : (start, end) spanwise extent as fractions of the partition span; a panel strip
+        belongs to the flap when its centre lies inside.
+    antisymmetric : on a mirrored surface the left flap deflects by ``-gain * delta``
+        (ailerons, Sec. 3.1: right trailing edge down and left up is positive).
+    gain : deflection / input.  Positive deflection moves the trailing edge towards the
+        negative partition normal (down on a wing); the rudder, whose positive input is
+        trailing edge left (Sec. 3.1), has ``gain = -1`` on a fin pointing up.
+    limits : (min, max) admissible input in radians (Sec. 4.1, Cessna 1989).
+    """
+
+    name: str
+    input: str
+    chord_fraction: float
+    eta: tuple[float, float] = (0.0, 1.0)
+    antisymmetric: bool = False
+    gain: float = 1.0
+    limits: tuple[float, float] = (-math.radians(30.0), math.radians(30.0))
+
+    def __post_init__(self):
+        if self.input not in CONTROL_INPUTS:
+            raise ValueError(f"ControlSurface.input must be one of {CONTROL_INPUTS}, "
+                             f"got {self.input!r}")
+        if not 0.0 < self.chord_fraction < 1.0:
+            raise ValueError("ControlSurface.chord_fraction must be in (0, 1), got "
+                             f"{self.chord_fraction!r}")
+        e0, e1 = self.eta
+        if not 0.0 <= e0 < e1 <= 1.0:
+            raise ValueError(f"ControlSurface.eta must satisfy 0 <= start < end <= 1, got "
+                             f"{self.eta!r}")
+        lo, hi = self.limits
+        if not lo < hi:
+            raise ValueError(f"ControlSurface.limits must be (min, max), got {self.limits!r}")
+
+    @property
+    def hinge(self) -> float:
+        """Hinge-line chord fraction x/c."""
+        return 1.0 - self.chord_fraction
+
+
+@dataclass(frozen=True)
+class Partition:
+    """One straight-tapered piece of a surface, from its root (inboard) to its tip.
+
+    Parameters
+    ----------
+    span : in-plane span [m] (Tornado's partition span; projected = span cos(dihedral)).
+    taper : tip chord / root chord of this partition.
+    sweep : sweep angle [rad] of the line at chord fraction ``sweep_chord`` (0 = leading
+        edge, 0.25 = quarter chord, Tornado's convention).
+    dihedral : [rad]; pi/2 makes a fin pointing up.
+    incidence : (root, tip) incidence [rad], positive nose up, linear along the span;
+        applied by rotating panel normals (small-angle lattice, as AVL and Tornado's
+        normals).
+    camber : "flat" or "naca230" (the 230xx mean line of Eq 3.4, vcwing.camber).
+    variable_camber : the camber of this partition follows the actuation law
+        (Eq 3.8-3.10: k = 15.957 (1 + delta_k)).
+    n_span, n_chord : panel counts.
+    span_spacing, chord_spacing : "linear", "cosine" or "halfcosine" node distributions.
+    controls : control surfaces on this partition.
+    """
+
+    span: float
+    taper: float = 1.0
+    sweep: float = 0.0
+    sweep_chord: float = 0.25
+    dihedral: float = 0.0
+    incidence: tuple[float, float] = (0.0, 0.0)
+    camber: str = "flat"
+    variable_camber: bool = False
+    n_span: int = 4
+    n_chord: int = 4
+    span_spacing: str = "linear"
+    chord_spacing: str = "linear"
+    controls: tuple[ControlSurface, ...] = ()
+
+    def __post_init__(self):
+        _check_positive("Partition.span", self.span)
+        _check_positive("Partition.taper", self.taper)
+        _check_finite("Partition.sweep", self.sweep)
+        _check_finite("Partition.dihedral", self.dihedral)
+        _check_finite("Partition.incidence", self.incidence)
+        if abs(self.sweep) >= math.radians(85.0):
+            raise ValueError(f"Partition.sweep must be within +-85 deg, got {self.sweep!r} rad")
+        if not 0.0 <= self.sweep_chord <= 1.0:
+            raise ValueError(f"Partition.sweep_chord must be in [0, 1], got {self.sweep_chord!r}")
+        _check_count("Partition.n_span", self.n_span)
+        _check_count("Partition.n_chord", self.n_chord)
+        if self.camber not in CAMBERS:
+            raise ValueError(f"Partition.camber must be one of {CAMBERS}, got {self.camber!r}")
+        for s in (self.span_spacing, self.chord_spacing):
+            if s not in SPACINGS:
+                raise ValueError(f"Partition spacing must be one of {SPACINGS}, got {s!r}")
+        if len(self.controls) > 1:
+            hinges = {c.hinge for c in self.controls}
+            if len(hinges) > 1:
+                raise ValueError("controls of one partition must share a hinge line, got "
+                                 f"{sorted(hinges)}")
+        for c in self.controls:
+            if self.n_chord < 2:
+                raise ValueError(f"Partition with control {c.name!r} needs n_chord >= 2, "
+                                 f"got {self.n_chord}")
+
+    def chord_nodes(self) -> np.ndarray:
+        """Chordwise node fractions; a hinge line, if any, is a node (Tornado's flap split)."""
+        if not self.controls:
+            return spacing(self.n_chord, self.chord_spacing)
+        h = self.controls[0].hinge
+        n_fore = int(np.clip(round(self.n_chord * h), 1, self.n_chord - 1))
+        fore = h * spacing(n_fore, self.chord_spacing)
+        aft = h + (1.0 - h) * spacing(self.n_chord - n_fore, self.chord_spacing)
+        return np.concatenate([fore, aft[1:]])
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A lifting surface: apex (leading edge of the root chord, wing frame), root chord and
+    partitions placed end to end; ``mirrored`` adds the mirror image about y = 0."""
+
+    name: str
+    apex: tuple[float, float, float]
+    root_chord: float
+    partitions: tuple[Partition, ...]
+    mirrored: bool = True
+
+    def __post_init__(self):
+        a = _check_finite(f"Surface {self.name!r} apex", self.apex)
+        if a.shape != (3,):
+            raise ValueError(f"Surface {self.name!r} apex must be (x, y, z), got {self.apex!r}")
+        _check_positive(f"Surface {self.name!r} root_chord", self.root_chord)
+        if not self.partitions:
+            raise ValueError(f"Surface {self.name!r} needs at least one partition")
+
+    def stations(self) -> dict[str, np.ndarray]:
+        """Leading-edge points, chords, incidences at the partition ends (n_part + 1).
+
+        Returns arrays ``le`` (n+1, 3), ``chord`` (n+1,), ``inc_root``/``inc_tip`` (n,),
+        right side only.
+        """
+        le = [np.asarray(self.apex, float)]
+        chord = [float(self.root_chord)]
+        for p in self.partitions:
+            c0 = chord[-1]
+            c1 = c0 * p.taper
+            e_s = np.array([0.0, math.cos(p.dihedral), math.sin(p.dihedral)])
+            # reference line at sweep_chord: x_ref moves aft by span tan(sweep)
+            dx = p.span * math.tan(p.sweep) + p.sweep_chord * (c0 - c1)
+            tip = le[-1] + p.span * e_s + np.array([dx, 0.0, 0.0])
+            le.append(tip)
+            chord.append(c1)
+        return {"le": np.array(le), "chord": np.array(chord)}
+
+    @property
+    def area(self) -> float:
+        """Projected planform area [m^2] (both sides when mirrored), onto the partition
+        planes' x-y projection (cos(dihedral)); a vertical fin returns its side area."""
+        st = self.stations()
+        c = st["chord"]
+        a = 0.0
+        for i, p in enumerate(self.partitions):
+            proj = abs(math.cos(p.dihedral)) if abs(math.cos(p.dihedral)) > 1e-9 else 1.0
+            a += 0.5 * (c[i] + c[i + 1]) * p.span * proj
+        return a * (2.0 if self.mirrored else 1.0)
+
+    @property
+    def wetted_area(self) -> float:
+        """In-plane (true) area of the surface [m^2], both sides when mirrored."""
+        c = self.stations()["chord"]
+        a = sum(0.5 * (c[i] + c[i + 1]) * p.span for i, p in enumerate(self.partitions))
+        return a * (2.0 if self.mirrored else 1.0)
+
+    @property
+    def span(self) -> float:
+        """In-plane span [m], tip to tip when mirrored (Table C.1's b_w convention)."""
+        s = sum(p.span for p in self.partitions)
+        return s * (2.0 if self.mirrored else 1.0)
+
+    @property
+    def tip_chord(self) -> float:
+        return float(self.stations()["chord"][-1])
+
+    def mac(self) -> dict[str, float]:
+        """Geometric mean aerodynamic chord (int c^2 dy / int c dy over the right side) and
+        the spanwise position and leading-edge x of the chord-weighted centroid."""
+        st = self.stations()
+        num = den = ynum = xnum = 0.0
+        for i in range(len(self.partitions)):
+            c0, c1 = st["chord"][i], st["chord"][i + 1]
+            y0 = np.hypot(st["le"][i][1], st["le"][i][2])
+            y1 = np.hypot(st["le"][i + 1][1], st["le"][i + 1][2])
+            t = np.linspace(0.0, 1.0, 201)
+            c = c0 + (c1 - c0) * t
+            y = y0 + (y1 - y0) * t
+            x = st["le"][i][0] + (st["le"][i + 1][0] - st["le"][i][0]) * t
+            w = np.full_like(t, (y1 - y0) / 200.0)
+            w[[0, -1]] *= 0.5
+            num += np.sum(c * c * w)
+            den += np.sum(c * w)
+            ynum += np.sum(c * y * w)
+            xnum += np.sum(c * x * w)
+        return {"mac": num / den, "y": ynum / den, "x_le": xnum / den}
+
+    def with_partition(self, index: int, **changes) -> Surface:
+        """A copy with partition ``index`` changed (e.g. panel counts)."""
+        parts = list(self.partitions)
+        parts[index] = replace(parts[index], **changes)
+        return replace(self, partitions=tuple(parts))
+
+    def refined(self, span_factor: float = 1.0, chord_factor: float = 1.0) -> Surface:
+        """A copy with every partition's panel counts multiplied (rounded, >= 1)."""
+        parts = tuple(replace(p, n_span=max(1, round(p.n_span * span_factor)),
+                              n_chord=max(2 if p.controls else 1,
+                                          round(p.n_chord * chord_factor)))
+                      for p in self.partitions)
+        return replace(self, partitions=parts)
+
+
+@dataclass(frozen=True)
+class VariableCamber:
+    """Spanwise actuation law of Sec. 3.2.3 (Eq 3.10): delta_k = 0 inboard of ``b0``,
+    linear between ``b0`` and ``bf``, delta_c outboard of ``bf`` (signed: right wing
+    +delta_c, left wing -delta_c); ``b0``, ``bf`` are projected spanwise stations [m]."""
+
+    b0: float
+    bf: float
+    limits: tuple[float, float] = (-4.25, 2.25)
+
+    def __post_init__(self):
+        if not 0.0 <= self.b0 < self.bf:
+            raise ValueError(f"VariableCamber needs 0 <= b0 < bf, got b0={self.b0}, "
+                             f"bf={self.bf}")
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """Surfaces with reference quantities: area ``S`` [m^2], chord ``c`` [m], span ``b`` [m]
+    and moment reference point ``cg`` (wing frame, m).  ``variable_camber`` sets the
+    Eq 3.10 law used for partitions with ``variable_camber=True``."""
+
+    surfaces: tuple[Surface, ...]
+    S: float
+    c: float
+    b: float
+    cg: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    variable_camber: VariableCamber | None = None
+    camber_form: str = "standard"
+    name: str = "aircraft"
+    notes: dict = field(default_factory=dict, compare=False, hash=False)
+
+    def __post_init__(self):
+        for n in ("S", "c", "b"):
+            _check_positive(f"Aircraft.{n}", getattr(self, n))
+        if _check_finite("Aircraft.cg", self.cg).shape != (3,):
+            raise ValueError(f"Aircraft.cg must be (x, y, z), got {self.cg!r}")
+        names = [s.name for s in self.surfaces]
+        if len(set(names)) != len(names):
+            raise ValueError(f"surface names must be unique, got {names}")
+
+    def surface(self, name: str) -> Surface:
+        for s in self.surfaces:
+            if s.name == name:
+                return s
+        raise ValueError(f"no surface {name!r}; have {[s.name for s in self.surfaces]}")
+
+    def replace_surface(self, surface: Surface) -> Aircraft:
+        return replace(self, surfaces=tuple(surface if s.name == surface.name else s
+                                            for s in self.surfaces))
+
+    def refined(self, span_factor: float = 1.0, chord_factor: float = 1.0,
+                surfaces: tuple[str, ...] | None = None) -> Aircraft:
+        """Copy with panel counts scaled on ``surfaces`` (all when None)."""
+        return replace(self, surfaces=tuple(
+            s.refined(span_factor, chord_factor) if surfaces is None or s.name in surfaces
+            else s for s in self.surfaces))
+
+    def control_limits(self) -> dict[str, tuple[float, float]]:
+        """Admissible range [rad] of each control input (intersection over its flaps)."""
+        out: dict[str, tuple[float, float]] = {}
+        for s in self.surfaces:
+            for p in s.partitions:
+                for c in p.controls:
+                    lo, hi = out.get(c.input, (-np.inf, np.inf))
+                    out[c.input] = (max(lo, c.limits[0]), min(hi, c.limits[1]))
+        return out
+
+    def with_cg(self, cg) -> Aircraft:
+        return replace(self, cg=tuple(float(v) for v in cg))
+
+
+def single_wing(span: float, root_chord: float, *, taper: float = 1.0, sweep: float = 0.0,
+                sweep_chord: float = 0.25, dihedral: float = 0.0, n_span: int = 20,
+                n_chord: int = 4, span_spacing: str = "linear",
+                chord_spacing: str = "linear", camber: str = "flat") -> Aircraft:
+    """A mirrored straight-tapered wing as an :class:`Aircraft` with S, b from the
+    planform and c = geometric MAC, reference point at the root leading edge."""
+    p = Partition(span=span / 2.0, taper=taper, sweep=sweep, sweep_chord=sweep_chord,
+                  dihedral=dihedral, n_span=n_span, n_chord=n_chord,
+                  span_spacing=span_spacing, chord_spacing=chord_spacing, camber=camber)
+    w = Surface("wing", apex=(0.0, 0.0, 0.0), root_chord=root_chord, partitions=(p,))
+    return Aircraft(surfaces=(w,), S=w.area, c=w.mac()["mac"], b=w.span, name="wing")

@@ -1,0 +1,250 @@
+"""Stability and control derivatives by exact linearization (AVL-style superposition).
+
+At a solved state the boundary condition ``(V + w Gamma) . n(theta) = 0`` and the
+Kutta-Joukowski forces ``F = rho Gamma (V + w Gamma) x l`` are differentiated exactly:
+
+* free-stream and rate inputs (alpha, beta, p, q, r) change the onset velocity V:
+  ``A dGamma = -dV . n``;
+* normal-rotation inputs (controls, camber actuation, per-strip delta_k) change theta:
+  ``A dGamma = -((V + w Gamma) . t) dtheta``, t = dn/dtheta (the chordwise tangent
+  matrix ``T`` is assembled in the same pass as the influence matrix ``A``);
+* ``dF = rho [dGamma (V + w Gamma) x l + Gamma (dV + w dGamma) x l]``, plus the rotation
+  of the wind axes with alpha and beta for CL and CD.
+
+All right-hand sides share ONE LU factorization of A and one pass of the induced-velocity
+kernel at the bound midpoints, so the full derivative set costs about one solve.  The
+trailing legs are held along the free stream of the linearization state (their rotation
+with alpha and beta is a higher-order wake-shape effect left out, as in AVL); the tests
+check the result against central differences of :func:`~vcwing.vlm.solve.solve` with the
+wake held fixed (exact) and free (within a stated tolerance).
+
+Non-dimensional rates: p_hat = p b / (2V), q_hat = q c / (2V), r_hat = r b / (2V) (body
+axes of Sec. 3.1).  Control derivatives per radian, delta_c per unit actuation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.linalg import lu_solve
+
+from ..geometry import Aircraft
+from .lattice import Lattice, build_lattice
+from .solve import (
+    COEFFICIENTS,
+    Solution,
+    _coefficients,
+    _finish,
+    _forces,
+    _system,
+    camber_strips,
+    check_controls,
+    onset,
+    panel_angles,
+    strip_delta_k,
+)
+from .state import FlightState
+
+DERIVATIVE_INPUTS = ("alpha", "beta", "p", "q", "r", "delta_e", "delta_a", "delta_r",
+                     "delta_c")
+_THETA_INPUTS = ("delta_e", "delta_a", "delta_r", "delta_c")
+_H = 1e-6
+
+
+@dataclass(frozen=True)
+class Linearization:
+    """Base solution and derivatives: ``coef`` (DataFrame, rows CL..Cn, CX, CZ; one column
+    per input), ``strip_cl`` (DataFrame, d cl_strip / d input; rows = strips)."""
+
+    solution: Solution
+    coef: pd.DataFrame
+    strip_cl: pd.DataFrame
+
+
+def _dtheta(aircraft, lat, state, dk, name):
+    """d theta / d input per panel by a central difference of the (cheap, O(N)) normal
+    angles; exact to O(h^2) for these smooth functions."""
+    if name == "delta_c":
+        if aircraft.variable_camber is None:
+            return np.zeros(lat.n_panels)
+        step = strip_delta_k(aircraft, lat, _H)  # Eq 3.10 is linear in delta_c
+        tp = panel_angles(aircraft, lat, state, dk + step)
+        tm = panel_angles(aircraft, lat, state, dk - step)
+    else:
+        v = getattr(state, name)
+        tp = panel_angles(aircraft, lat, state.with_(**{name: v + _H}), dk)
+        tm = panel_angles(aircraft, lat, state.with_(**{name: v - _H}), dk)
+    return (tp - tm) / (2 * _H)
+
+
+def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
+              inputs=DERIVATIVE_INPUTS, camber: bool = False,
+              prandtl_glauert: bool = False, lattice: Lattice | None = None) -> Linearization:
+    """Solve at ``state`` and differentiate w.r.t. ``inputs`` (names of
+    :data:`DERIVATIVE_INPUTS`) and, with ``camber=True``, the delta_k of every
+    variable-camber strip (columns ``dk_0 ...``, override order of :func:`solve`)."""
+    for name in inputs:
+        if name not in DERIVATIVE_INPUTS:
+            raise ValueError(f"unknown input {name!r}; valid: {DERIVATIVE_INPUTS}")
+    check_controls(aircraft, state)
+    lat = lattice if lattice is not None else build_lattice(aircraft)
+    dk = strip_delta_k(aircraft, lat, state.delta_c, delta_k)
+    sys_ = _system(aircraft, lat, state, dk, tangents=True, prandtl_glauert=prandtl_glauert)
+    cg = np.asarray(aircraft.cg, float)
+    onC = onset(state, cg, lat.C)
+    gamma = lu_solve(sys_.lu, -np.einsum("ij,ij->i", onC, sys_.n), check_finite=False)
+    vt = sys_.T @ gamma + np.einsum("ij,ij->i", onC, sys_.t)
+    V, a, b = state.V, state.alpha, state.beta
+    rhs, dOM, names = [], [], []
+    zeros_M = np.zeros_like(lat.M)
+    for name in inputs:
+        if name in ("alpha", "beta"):
+            dV = (V * np.array([-math.sin(a) * math.cos(b), 0.0, math.cos(a) * math.cos(b)])
+                  if name == "alpha" else
+                  V * np.array([-math.cos(a) * math.sin(b), -math.cos(b),
+                                -math.sin(a) * math.sin(b)]))
+            rhs.append(-sys_.n @ dV)
+            dOM.append(np.broadcast_to(dV, lat.M.shape))
+        elif name in ("p", "q", "r"):
+            scale = 2 * V / (aircraft.c if name == "q" else aircraft.b)
+            dw = {"p": [-scale, 0, 0], "q": [0, scale, 0], "r": [0, 0, -scale]}[name]
+            dw = np.array(dw, float)
+            rhs.append(-np.einsum("ij,ij->i", -np.cross(dw, lat.C - cg), sys_.n))
+            dOM.append(-np.cross(dw, lat.M - cg))
+        else:
+            rhs.append(-vt * _dtheta(aircraft, lat, state, dk, name))
+            dOM.append(zeros_M)
+        names.append(name)
+    if camber:
+        idx = camber_strips(lat)
+        tp = panel_angles(aircraft, lat, state, dk + _H)
+        tm = panel_angles(aircraft, lat, state, dk - _H)
+        dth = (tp - tm) / (2 * _H)
+        on = np.isin(lat.strip, idx)
+        col = np.searchsorted(idx, lat.strip[on])
+        R = np.zeros((lat.n_panels, idx.size))
+        R[np.flatnonzero(on), col] = -(vt * dth)[on]
+        rhs.extend(R.T)
+        dOM.extend([zeros_M] * idx.size)
+        names.extend(f"dk_{j}" for j in range(idx.size))
+    RHS = np.column_stack(rhs) if rhs else np.zeros((lat.n_panels, 0))
+    dG = lu_solve(sys_.lu, RHS, check_finite=False)
+    sol, vind, vtot0 = _finish(aircraft, state, lat, sys_, gamma, dk, extra=dG)
+    k = len(names)
+    rho = state.density
+    dV_M = np.stack(dOM, axis=-1).transpose(1, 0, 2) if k else np.zeros((3, lat.n_panels, 0))
+    dF = (_forces(lat, rho, dG, np.broadcast_to(vtot0, (3, lat.n_panels, k)))
+          + _forces(lat, rho, gamma[:, None], dV_M + vind[:, :, 1:]))
+    co = _coefficients(aircraft, state, dF, lat.M)
+    qS = state.dynamic_pressure * aircraft.S
+    F0 = sol.forces.sum(axis=0)
+    dlift = {"alpha": np.array([-math.cos(a), 0.0, -math.sin(a)])}
+    ddrag = {"alpha": np.array([-math.sin(a) * math.cos(b), 0.0, math.cos(a) * math.cos(b)]),
+             "beta": np.array([-math.cos(a) * math.sin(b), -math.cos(b),
+                               -math.sin(a) * math.sin(b)])}
+    for j, name in enumerate(names):
+        if name in dlift:
+            co["CL"][j] += dlift[name] @ F0 / qS
+        if name in ddrag:
+            co["CD"][j] += ddrag[name] @ F0 / qS
+    coef = pd.DataFrame({c: co[c] for c in (*COEFFICIENTS, "CX", "CZ")}, index=names).T
+    # strip lift coefficients
+    st = sol.strips
+    q = state.dynamic_pressure
+    cw = (st["chord"] * st["width"]).to_numpy()
+    lift_dir = np.array([-math.sin(a), 0.0, math.cos(a)])
+    Fs = np.stack([np.stack([np.bincount(lat.strip, weights=dF[c, :, j],
+                                         minlength=lat.n_strips) for c in range(3)])
+                   for j in range(k)], axis=-1) if k else np.zeros((3, lat.n_strips, 0))
+    dcl = np.einsum("c,csk->sk", lift_dir, Fs) / (q * cw[:, None])
+    if "alpha" in names:
+        F0s = np.stack([np.bincount(lat.strip, weights=sol.forces[:, c],
+                                    minlength=lat.n_strips) for c in range(3)], axis=1)
+        dcl[:, names.index("alpha")] += F0s @ dlift["alpha"] / (q * cw)
+    strip_cl = pd.DataFrame(dcl, columns=names)
+    return Linearization(solution=sol, coef=coef, strip_cl=strip_cl)
+
+
+def derivatives(aircraft: Aircraft, state: FlightState, delta_k=None, *,
+                prandtl_glauert: bool = False, lattice: Lattice | None = None) -> pd.DataFrame:
+    """Stability and control derivatives at ``state``: DataFrame with rows CL, CD, CY, Cl,
+    Cm, Cn and columns alpha, beta, p, q, r (non-dimensional p b/2V, q c/2V, r b/2V),
+    delta_e, delta_a, delta_r (per rad) and delta_c (per unit actuation).  Coefficients:
+    CL, CD wind axes; CY, Cl, Cm, Cn body axes (Sec. 3.1), moments about the CG."""
+    inputs = [n for n in DERIVATIVE_INPUTS if n not in ("delta_e", "delta_a", "delta_r")
+              or n in aircraft.control_limits()]
+    if aircraft.variable_camber is None:
+        inputs.remove("delta_c")
+    lin = linearize(aircraft, state, delta_k, inputs=tuple(inputs),
+                    prandtl_glauert=prandtl_glauert, lattice=lattice)
+    out = lin.coef.loc[list(COEFFICIENTS)].reindex(columns=list(DERIVATIVE_INPUTS),
+                                                   fill_value=0.0)
+    out.attrs["axes"] = ("CL, CD wind axes; CY, Cl, Cm, Cn body axes (x fwd, y right, "
+                         "z down), moments about the CG")
+    out.attrs["units"] = "per rad (rates: per non-dimensional rate; delta_c: per unit)"
+    out.attrs["solution"] = lin.solution
+    return out
+
+
+def strip_lift_slopes(aircraft: Aircraft, state: FlightState, *, surface: str = "wing",
+                      delta_k=None, lattice: Lattice | None = None) -> pd.DataFrame:
+    """Lift-curve slope of every right-side strip of ``surface`` (Table 5.3 analogue).
+
+    Columns: strip (1 = root), y [m], chord [m], width [m] (in plane), dy [m] (projected),
+    CL_alpha [1/rad] = d cl_strip / d alpha with cl_strip = strip lift / (q chord width)
+    (the strip's own lift coefficient, Table 5.3's meaning), dCL_alpha [1/rad] = the
+    strip's contribution to the aircraft CL_alpha (chord width CL_alpha / S), cl [-] at
+    ``state``.  Whole-aircraft solution (tail and fuselage present), wind axes.
+    """
+    lin = linearize(aircraft, state, delta_k, inputs=("alpha",), lattice=lattice)
+    st = lin.solution.strips
+    sel = np.flatnonzero((st["surface"] == surface).to_numpy() & (st["side"] >= 0).to_numpy())
+    if sel.size == 0:
+        raise ValueError(f"no right-side strips on surface {surface!r}")
+    sel = sel[np.argsort(st["y"].to_numpy()[sel])]
+    s = st.iloc[sel]
+    cla = lin.strip_cl["alpha"].to_numpy()[sel]
+    df = pd.DataFrame({
+        "strip": np.arange(1, sel.size + 1), "y": s["y"].to_numpy(),
+        "chord": s["chord"].to_numpy(), "width": s["width"].to_numpy(),
+        "dy": s["dy"].to_numpy(), "CL_alpha": cla,
+        "dCL_alpha": cla * (s["chord"] * s["width"]).to_numpy() / aircraft.S,
+        "cl": s["cl"].to_numpy()})
+    df.attrs["units"] = {"y": "m", "chord": "m", "width": "m", "dy": "m",
+                         "CL_alpha": "1/rad", "dCL_alpha": "1/rad", "cl": "-"}
+    df.attrs["source"] = "vcwing.vlm.strip_lift_slopes (Table 5.3 analogue)"
+    return df
+
+
+def camber_influence(aircraft: Aircraft, state: FlightState, delta_k=None, *,
+                     lattice: Lattice | None = None) -> pd.DataFrame:
+    """Derivatives of the aircraft coefficients w.r.t. the delta_k of each variable-camber
+    strip (both wings), from the one LU factorization.
+
+    Rows: the variable-camber strips in the ``delta_k`` override order (left tip to right
+    tip), with surface, side, y, chord, width, dy and columns CL, CD, CY, Cl, Cm, Cn (per
+    unit delta_k of that strip alone).  ``attrs["strip_cl"]``: DataFrame (rows i, columns
+    j over the same strips) of d cl_i / d delta_k_j (cl as in the ``strips`` table);
+    ``attrs["solution"]`` the base solution.  Summing columns weighted by an Eq 3.10
+    law reproduces the delta_c derivative.
+    """
+    if aircraft.variable_camber is None and not any(
+            p.variable_camber for s in aircraft.surfaces for p in s.partitions):
+        raise ValueError("aircraft has no variable-camber partition")
+    lin = linearize(aircraft, state, delta_k, inputs=(), camber=True, lattice=lattice)
+    st = lin.solution.strips
+    idx = camber_strips(lin.solution.lattice)
+    s = st.iloc[idx]
+    df = pd.DataFrame({"surface": s["surface"].to_numpy(), "side": s["side"].to_numpy(),
+                       "y": s["y"].to_numpy(), "chord": s["chord"].to_numpy(),
+                       "width": s["width"].to_numpy(), "dy": s["dy"].to_numpy()})
+    for c in COEFFICIENTS:
+        df[c] = lin.coef.loc[c].to_numpy()
+    df.attrs["strip_cl"] = pd.DataFrame(lin.strip_cl.to_numpy()[idx], index=df.index,
+                                        columns=df.index)
+    df.attrs["solution"] = lin.solution
+    df.attrs["units"] = "per unit delta_k"
+    return df

@@ -1,0 +1,331 @@
+"""Steady vortex-lattice solution, forces and strip loads (Sec. 3.2.1).
+
+Boundary condition at each collocation point i (no flow through the cambered, deflected
+panel):  (V_inf - omega x (C_i - cg) + sum_j Gamma_j w_ij) . n_i = 0.
+Forces: Kutta-Joukowski on every bound segment, F_i = rho Gamma_i (V_i x l_i), with V_i
+the free stream, rotation and total induced velocity at the bound-vortex midpoint.
+
+Coefficients (reference area S, chord c, span b of the :class:`~vcwing.geometry.Aircraft`,
+moments about its ``cg``):
+
+* ``CL``, ``CD`` -- wind axes: lift perpendicular to the free stream in the aircraft's
+  plane of symmetry, drag along the free stream (``CD`` is the near-field induced drag;
+  ``CD_trefftz`` the far-field Trefftz-plane value).
+* ``CY`` side force along body y (right); ``Cl``, ``Cm``, ``Cn`` body axes of Sec. 3.1
+  (x forward, y right, z down): roll positive right wing down, pitch nose up, yaw nose
+  right.  ``CX``, ``CZ`` body-axis force coefficients.
+
+Panel normals: n = cos(theta) n0 + sin(theta) x, theta = incidence - atan(dz/dx), with
+dz/dx the mean-line slope at the collocation point (``vcwing.camber.naca5_slope`` with
+the actuation delta_k, Eq 3.8-3.10) plus the plain-flap slope of a deflected control
+(``vcwing.camber.flap_slope``, -tan(delta) aft of the hinge): Tornado's rotated normals.
+
+Prandtl-Glauert (``prandtl_glauert=True``): the influence coefficients are evaluated on
+the lattice stretched by 1/beta in x (beta = sqrt(1 - M^2), Goethert's rule); with the
+physical normals this gives the compressible circulation directly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+from scipy.linalg import lu_factor, lu_solve
+
+from ..geometry import Aircraft
+from . import influence
+from .lattice import Lattice, build_lattice
+from .state import FlightState
+
+COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
+
+
+@dataclass(frozen=True)
+class Solution:
+    """Result of :func:`solve`: coefficients, circulations, panel forces and strip loads."""
+
+    CL: float
+    CD: float
+    CY: float
+    Cl: float
+    Cm: float
+    Cn: float
+    CX: float
+    CZ: float
+    CD_trefftz: float
+    gamma: np.ndarray
+    forces: np.ndarray
+    strips: pd.DataFrame
+    state: FlightState
+    lattice: Lattice = field(repr=False)
+    aircraft: Aircraft = field(repr=False)
+
+    def coefficients(self) -> dict:
+        return {k: getattr(self, k) for k in COEFFICIENTS}
+
+    @property
+    def e_oswald(self) -> float:
+        """Span efficiency from the Trefftz drag: CL^2 / (pi AR CD_trefftz)."""
+        ar = self.aircraft.b ** 2 / self.aircraft.S
+        return self.CL ** 2 / (math.pi * ar * self.CD_trefftz)
+
+
+# ----------------------------------------------------------------------------- inputs
+def check_controls(aircraft: Aircraft, state: FlightState) -> None:
+    """Raise ValueError if a control input lies outside its limits (Sec. 4.1)."""
+    limits = aircraft.control_limits()
+    for name in ("delta_e", "delta_a", "delta_r"):
+        v = getattr(state, name)
+        if name in limits:
+            lo, hi = limits[name]
+            if not lo - 1e-12 <= v <= hi + 1e-12:
+                raise ValueError(
+                    f"{name} = {v!r} rad ({math.degrees(v):.2f} deg) is outside its range "
+                    f"[{math.degrees(lo):.1f}, {math.degrees(hi):.1f}] deg")
+        elif v != 0.0:
+            raise ValueError(f"{name} = {v!r} but the aircraft has no control on that input")
+    vc = aircraft.variable_camber
+    if vc is not None:
+        lo, hi = vc.limits
+        if not lo <= state.delta_c <= hi:
+            raise ValueError(f"delta_c = {state.delta_c!r} is outside its range [{lo}, {hi}] "
+                             "(Sec. 3.2.2-3.2.3)")
+    elif state.delta_c != 0.0:
+        raise ValueError(f"delta_c = {state.delta_c!r} but the aircraft has no variable camber")
+
+
+def camber_strips(lat: Lattice) -> np.ndarray:
+    """Indices of the strips with variable camber (the ``delta_k`` override order)."""
+    return np.flatnonzero(lat.strips["variable"])
+
+
+def strip_delta_k(aircraft: Aircraft, lat: Lattice, delta_c: float,
+                  delta_k=None) -> np.ndarray:
+    """delta_k of every strip (0 where the camber is fixed): Eq 3.10 from ``delta_c`` or
+    the override ``delta_k`` (one value per variable-camber strip, ordered left tip to
+    right tip)."""
+    dk = np.zeros(lat.n_strips)
+    idx = camber_strips(lat)
+    if delta_k is not None:
+        arr = np.asarray(delta_k, float).ravel()
+        if arr.shape != idx.shape:
+            raise ValueError(f"delta_k must have one value per variable-camber strip "
+                             f"({idx.size}), got shape {np.shape(delta_k)}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError("delta_k must be finite")
+        from ..camber import check_delta_k
+        check_delta_k(arr, limit="published")
+        dk[idx] = arr
+        return dk
+    if delta_c != 0.0:
+        vc = aircraft.variable_camber
+        from ..camber import spanwise_delta_k
+        y = lat.strips["y"][idx]
+        dk[idx] = spanwise_delta_k(y, delta_c, vc.b0, vc.bf, aircraft.b / 2.0)
+    return dk
+
+
+def panel_angles(aircraft: Aircraft, lat: Lattice, state: FlightState,
+                 strip_dk: np.ndarray) -> np.ndarray:
+    """Normal rotation theta [rad] of every panel (incidence, camber, controls)."""
+    from ..camber import flap_slope, naca5_slope
+
+    slope = np.zeros(lat.n_panels)
+    cam = lat.camber == 1
+    if np.any(cam):
+        slope[cam] = naca5_slope(lat.xc[cam], strip_dk[lat.strip[cam]],
+                                 form=aircraft.camber_form, limit=None)
+    for name, gains in lat.control.items():
+        on = gains != 0.0
+        d = getattr(state, name)
+        if d != 0.0 and np.any(on):
+            slope[on] += flap_slope(lat.xc[on], lat.hinge[name], gains[on] * d)
+    return lat.incidence - np.arctan(slope)
+
+
+def normals(lat: Lattice, theta: np.ndarray):
+    """Unit normals n and their theta-derivatives (chordwise tangents) t = dn/dtheta."""
+    c, s = np.cos(theta)[:, None], np.sin(theta)[:, None]
+    return c * lat.n0 + s * lat.t0, c * lat.t0 - s * lat.n0
+
+
+def onset(state: FlightState, cg, points) -> np.ndarray:
+    """Free stream plus rotation, V_inf - omega x (X - cg), at ``points`` (n, 3)."""
+    r = np.asarray(points) - np.asarray(cg, float)
+    return state.freestream() - np.cross(state.omega(), r)
+
+
+# ----------------------------------------------------------------------------- core
+@dataclass
+class _System:
+    lat: Lattice
+    u: np.ndarray
+    xscale: float
+    n: np.ndarray
+    t: np.ndarray
+    A: np.ndarray
+    T: np.ndarray | None
+    lu: tuple
+
+
+def _system(aircraft, lat, state, strip_dk, *, tangents, prandtl_glauert, wake=None):
+    theta = panel_angles(aircraft, lat, state, strip_dk)
+    n, t = normals(lat, theta)
+    u = state.freestream() / state.V if wake is None else _unit("wake", wake)
+    xscale = 1.0
+    if prandtl_glauert:
+        M = state.mach
+        if not M < 0.7:
+            raise ValueError(f"Prandtl-Glauert correction needs Mach < 0.7, got {M:.3f}")
+        xscale = 1.0 / math.sqrt(1.0 - M * M)
+    dirs = [n, t] if tangents else [n]
+    mats = influence.normal_wash(lat, lat.C, dirs, u, xscale=xscale)
+    A = mats[0]
+    T = mats[1] if tangents else None
+    lu = lu_factor(A, overwrite_a=not tangents, check_finite=False)
+    return _System(lat, u, xscale, n, t, A if tangents else None, T, lu)
+
+
+def _forces(lat, rho, gamma, vtot):
+    """Kutta-Joukowski panel forces (N, ...) from gamma (N, k) and velocity (3, N, k)."""
+    l = lat.B - lat.A
+    fx = vtot[1] * l[:, 2:3] - vtot[2] * l[:, 1:2]
+    fy = vtot[2] * l[:, 0:1] - vtot[0] * l[:, 2:3]
+    fz = vtot[0] * l[:, 1:2] - vtot[1] * l[:, 0:1]
+    return rho * gamma[None] * np.stack([fx, fy, fz])
+
+
+def _coefficients(aircraft, state, F, Fpts, dalpha=None):
+    """Coefficient dict from panel forces F (3, N, k) applied at Fpts (N, 3)."""
+    qS = state.dynamic_pressure * aircraft.S
+    a, b = state.alpha, state.beta
+    Ft = F.sum(axis=1)  # (3, k)
+    r = Fpts - np.asarray(aircraft.cg, float)
+    Mx = (r[:, 1:2] * F[2] - r[:, 2:3] * F[1]).sum(axis=0)
+    My = (r[:, 2:3] * F[0] - r[:, 0:1] * F[2]).sum(axis=0)
+    Mz = (r[:, 0:1] * F[1] - r[:, 1:2] * F[0]).sum(axis=0)
+    lift_dir = np.array([-math.sin(a), 0.0, math.cos(a)])
+    drag_dir = np.array([math.cos(a) * math.cos(b), -math.sin(b), math.sin(a) * math.cos(b)])
+    out = {
+        "CL": lift_dir @ Ft / qS,
+        "CD": drag_dir @ Ft / qS,
+        "CY": Ft[1] / qS,
+        "Cl": -Mx / (qS * aircraft.b),
+        "Cm": My / (qS * aircraft.c),
+        "Cn": -Mz / (qS * aircraft.b),
+        "CX": -Ft[0] / qS,
+        "CZ": -Ft[2] / qS,
+    }
+    return out
+
+
+def trefftz_drag(lat: Lattice, gamma: np.ndarray, u: np.ndarray, rho: float,
+                 V: float) -> float:
+    """Far-field induced drag [N] of the trailing vortex sheets in the Trefftz plane
+    normal to ``u``: D = -(rho/2) sum_m G_m (w_m . n_m) |s_m|, with G_m the strip
+    circulation and w the 2-D velocity of the trailing legs (infinite lines)."""
+    G = np.bincount(lat.strip, weights=gamma, minlength=lat.n_strips)
+
+    def proj(P):
+        return P - np.outer(P @ u, u)
+
+    a, b = proj(lat.te_a), proj(lat.te_b)
+    mid = 0.5 * (a + b)
+    s = b - a
+    ds = np.linalg.norm(s, axis=1)
+    keep = ds > 1e-12 * max(1.0, ds.max())
+    nrm = np.cross(u, s)
+    nrm[keep] /= ds[keep, None]
+
+    def wake(P, strength):
+        r = mid[:, None, :] - P[None, :, :]
+        r2 = np.einsum("ijk,ijk->ij", r, r)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            f = np.where(r2 > 1e-24, strength[None, :] / (2 * np.pi * r2), 0.0)
+        return np.einsum("ij,ijk->ik", f, np.cross(u, r))
+
+    w = wake(b, G) - wake(a, G)
+    wn = np.einsum("ij,ij->i", w, nrm)
+    return float(-0.5 * rho * np.sum((G * wn * ds)[keep]))
+
+
+def _strip_table(aircraft, lat, state, F, gamma, strip_dk):
+    st = lat.strips
+    q = state.dynamic_pressure
+    Fs = np.stack([np.bincount(lat.strip, weights=F[k], minlength=lat.n_strips)
+                   for k in range(3)], axis=1)
+    a, b = state.alpha, state.beta
+    lift_dir = np.array([-math.sin(a), 0.0, math.cos(a)])
+    drag_dir = np.array([math.cos(a) * math.cos(b), -math.sin(b), math.sin(a) * math.cos(b)])
+    n0 = np.zeros((lat.n_strips, 3))
+    np.add.at(n0, lat.strip, lat.n0)
+    n0 /= np.linalg.norm(n0, axis=1, keepdims=True)
+    cw = st["chord"] * st["width"]
+    df = pd.DataFrame({
+        "surface": st["surface"], "side": st["side"], "partition": st["partition"],
+        "y": st["y"], "z": st["z"], "x_qc": st["x_qc"], "chord": st["chord"],
+        "width": st["width"], "dy": st["dy"], "area": st["area"],
+        "gamma": np.bincount(lat.strip, weights=gamma, minlength=lat.n_strips),
+        "cl": Fs @ lift_dir / (q * cw),
+        "cn": np.einsum("ij,ij->i", Fs, n0) / (q * cw),
+        "cd": Fs @ drag_dir / (q * cw),
+        "delta_k": strip_dk,
+    })
+    df["c_cl"] = df["chord"] * df["cl"]
+    df["lift_per_span"] = q * df["c_cl"]
+    df.attrs["units"] = {"y": "m", "z": "m", "x_qc": "m", "chord": "m", "width": "m",
+                         "dy": "m", "area": "m^2", "gamma": "m^2/s", "cl": "-", "cn": "-",
+                         "cd": "-", "c_cl": "m", "lift_per_span": "N/m", "delta_k": "-"}
+    df.attrs["notes"] = ("cl = strip lift / (q chord width): wind-axis lift, width in the "
+                         "strip plane; cn along the strip's flat-panel normal; y, z at the "
+                         "strip's collocation points; x_qc at its quarter chord")
+    return df
+
+
+def _unit(name, v):
+    v = np.asarray(v, float)
+    if v.shape != (3,) or not np.all(np.isfinite(v)) or not np.linalg.norm(v) > 0:
+        raise ValueError(f"{name} must be a non-zero finite 3-vector, got {v!r}")
+    return v / np.linalg.norm(v)
+
+
+def solve(aircraft: Aircraft, state: FlightState, delta_k=None, *,
+          prandtl_glauert: bool = False, lattice: Lattice | None = None,
+          wake=None) -> Solution:
+    """Solve the lattice of ``aircraft`` at ``state`` (see module docstring for axes).
+
+    ``delta_k`` overrides the Eq 3.10 camber law with one value per variable-camber strip
+    (both wings, left tip to right tip: ``strips[strips.surface == "wing"]`` order for the
+    Citation V).  ``lattice`` reuses a prebuilt :func:`build_lattice` result.  ``wake``
+    fixes the direction of the trailing legs (default: along the free stream, Tornado).
+    """
+    if not isinstance(state, FlightState):
+        raise ValueError(f"state must be a FlightState, got {type(state).__name__}")
+    check_controls(aircraft, state)
+    lat = lattice if lattice is not None else build_lattice(aircraft)
+    dk = strip_delta_k(aircraft, lat, state.delta_c, delta_k)
+    sys_ = _system(aircraft, lat, state, dk, tangents=False,
+                   prandtl_glauert=prandtl_glauert, wake=wake)
+    rhs = -np.einsum("ij,ij->i", onset(state, aircraft.cg, lat.C), sys_.n)
+    gamma = lu_solve(sys_.lu, rhs, check_finite=False)
+    return _finish(aircraft, state, lat, sys_, gamma, dk)
+
+
+def _finish(aircraft, state, lat, sys_, gamma, dk, extra=None):
+    """Velocities at the bound midpoints, forces, coefficients (for gamma and extras)."""
+    G = gamma[:, None] if extra is None else np.column_stack([gamma, extra])
+    vind = influence.induced(lat, lat.M, G, sys_.u, xscale=sys_.xscale)
+    vtot0 = onset(state, aircraft.cg, lat.M).T[:, :, None] + vind[:, :, :1]
+    F = _forces(lat, state.density, gamma[:, None], vtot0)
+    co = _coefficients(aircraft, state, F, lat.M)
+    cd_t = trefftz_drag(lat, gamma, sys_.u, state.density, state.V)
+    strips = _strip_table(aircraft, lat, state, F[:, :, 0], gamma, dk)
+    sol = Solution(**{k: float(v[0]) for k, v in co.items()},
+                   CD_trefftz=cd_t / (state.dynamic_pressure * aircraft.S), gamma=gamma,
+                   forces=F[:, :, 0].T, strips=strips, state=state, lattice=lat,
+                   aircraft=aircraft)
+    if extra is None:
+        return sol
+    return sol, vind, vtot0
