@@ -91,5 +91,10 @@ def test_bad_input_raises():
         beam.torsion_frequencies(1.0, 1.0, 1.0, torsion_index="n")
     with pytest.raises(ValueError, match="mass_model"):
         beam.reference_parameters("average")
+    s = 8.51
+    yq = s * np.arange(1, 5) / 4
+    with pytest.raises(ValueError, match="do not determine"):
+        beam.modal_coefficients(beam.torsion_shapes(yq, s, torsion_index="2n+1"), yq,
+                                np.ones(4))
     with pytest.raises(ValueError, match="do not match"):
         beam.modal_coefficients(np.ones((2, 3)), [1, 2], [1, 2])

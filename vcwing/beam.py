@@ -35,7 +35,7 @@ from vcwing import structure
 __all__ = [
     "BETA_S_MODES", "reference_parameters", "bending_frequencies", "torsion_frequencies",
     "bending_shapes", "torsion_shapes", "static_deflection", "static_twist",
-    "modal_coefficients", "free_response", "static_errors", "table_4_4_checks",
+    "modal_coefficients", "modal_projection", "free_response", "static_errors", "table_4_4_checks",
     "torsion_frequency_error",
 ]
 
@@ -124,7 +124,28 @@ def modal_coefficients(shapes, y_points, values):
     if shapes.ndim != 2 or shapes.shape[1] != values.size:
         raise ValueError(f"shapes {shapes.shape} and values {values.shape} do not match "
                          "(need shapes of shape (n_modes, n_points))")
-    return np.linalg.lstsq(shapes.T, values, rcond=None)[0]
+    sol, _, rank, _ = np.linalg.lstsq(shapes.T, values, rcond=None)
+    if rank < shapes.shape[0]:
+        raise ValueError(f"collocation points {np.asarray(y_points)} do not determine "
+                         f"{shapes.shape[0]} modal amplitudes (rank {rank}); e.g. the (2n+1) "
+                         "torsion shapes are linearly dependent at y = s/4, s/2, 3s/4, s")
+    return sol
+
+
+def modal_projection(shapes, y, values):
+    """Modal amplitudes by orthogonal projection, A_n = int v W_n dy / int W_n^2 dy
+    (trapezoidal rule on the grid ``y``; shapes of shape (n_modes, len(y))): the
+    consistent alternative to the collocation of Eq 4.12 / 4.16 for a uniform beam, whose
+    modes are orthogonal with a uniform mass (or inertia) weight."""
+    shapes = np.asarray(shapes, dtype=float)
+    values = np.asarray(values, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if shapes.ndim != 2 or shapes.shape[1] != y.size or values.shape != y.shape:
+        raise ValueError(f"shapes {shapes.shape}, y {y.shape} and values {values.shape} do not "
+                         "match (need shapes of shape (n_modes, len(y)))")
+    w = np.gradient(y)  # trapezoid-like weights
+    w[[0, -1]] *= 0.5
+    return (shapes * values * w).sum(1) / (shapes**2 * w).sum(1)
 
 
 def free_response(t, shapes_tip, coefficients, omegas):
@@ -191,7 +212,7 @@ def table_4_4_checks() -> pd.DataFrame:
     b1, b2 = data.table("B.1"), data.table("B.2")
     M_beam = float(data.table("5.1").set_index("parameter").loc["M", "beam"])
     w2 = structure.exhaustion_sum(lambda q: structure.bending_mode(q, s) ** 2, s, 5)
-    area = sections.section_properties(c)["A"]
+    area = sections.section_properties(c, n_trapezoids=400, spacing="cosine")["A"]
     rows = [
         ("m", "rho A s", p["m"], p["rho"] * p["A"] * s),
         ("rho A", "M(Table 5.1) / sum_exh W^2 (n=5)", p["rho"] * p["A"], M_beam / w2),
