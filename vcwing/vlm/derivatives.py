@@ -12,11 +12,13 @@ Kutta-Joukowski forces ``F = rho Gamma (V + w Gamma) x l`` are differentiated ex
   of the wind axes with alpha and beta for CL and CD.
 
 All right-hand sides share ONE LU factorization of A and one pass of the induced-velocity
-kernel at the bound midpoints, so the full derivative set costs about one solve.  The
-trailing legs are held along the free stream of the linearization state (their rotation
-with alpha and beta is a higher-order wake-shape effect left out, as in AVL); the tests
-check the result against central differences of :func:`~vcwing.vlm.solve.solve` with the
-wake held fixed (exact) and free (within a stated tolerance).
+kernel at the bound midpoints, so the full derivative set costs about one solve.  With
+Tornado's free-stream-aligned wake the semi-infinite legs turn with alpha and beta; that
+term (the wake-rotation influence, :func:`~vcwing.vlm.influence.wake_rotation`, cheap:
+one pass over the trailing-edge nodes) is included exactly, so the derivatives equal
+central differences of :func:`~vcwing.vlm.solve.solve` (tests).  It matters: at the
+Table 4.1 state it changes Cm_alpha of the Citation V by about 20 % (the wing wake rises
+towards the tail).  A fixed ``wake`` direction gives AVL's frozen-wake derivatives.
 
 Non-dimensional rates: p_hat = p b / (2V), q_hat = q c / (2V), r_hat = r b / (2V) (body
 axes of Sec. 3.1).  Control derivatives per radian, delta_c per unit actuation.
@@ -32,6 +34,7 @@ import pandas as pd
 from scipy.linalg import lu_solve
 
 from ..geometry import Aircraft
+from . import influence
 from .lattice import Lattice, build_lattice
 from .solve import (
     COEFFICIENTS,
@@ -82,17 +85,22 @@ def _dtheta(aircraft, lat, state, dk, name):
 
 def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
               inputs=DERIVATIVE_INPUTS, camber: bool = False,
-              prandtl_glauert: bool = False, lattice: Lattice | None = None) -> Linearization:
+              prandtl_glauert: bool = False, lattice: Lattice | None = None,
+              wake=None) -> Linearization:
     """Solve at ``state`` and differentiate w.r.t. ``inputs`` (names of
     :data:`DERIVATIVE_INPUTS`) and, with ``camber=True``, the delta_k of every
-    variable-camber strip (columns ``dk_0 ...``, override order of :func:`solve`)."""
+    variable-camber strip (columns ``dk_0 ...``, override order of :func:`solve`).
+    ``wake``: None (legs along the free stream, and turning with it: the alpha and beta
+    derivatives include the wake rotation exactly) or a fixed direction (AVL-like)."""
     for name in inputs:
         if name not in DERIVATIVE_INPUTS:
             raise ValueError(f"unknown input {name!r}; valid: {DERIVATIVE_INPUTS}")
     check_controls(aircraft, state)
     lat = lattice if lattice is not None else build_lattice(aircraft)
     dk = strip_delta_k(aircraft, lat, state.delta_c, delta_k)
-    sys_ = _system(aircraft, lat, state, dk, tangents=True, prandtl_glauert=prandtl_glauert)
+    sys_ = _system(aircraft, lat, state, dk, tangents=True, prandtl_glauert=prandtl_glauert,
+                   wake=wake)
+    free_wake = wake is None
     cg = np.asarray(aircraft.cg, float)
     onC = onset(state, cg, lat.C)
     gamma = lu_solve(sys_.lu, -np.einsum("ij,ij->i", onC, sys_.n), check_finite=False)
@@ -106,8 +114,15 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
                   if name == "alpha" else
                   V * np.array([-math.cos(a) * math.sin(b), -math.cos(b),
                                 -math.sin(a) * math.sin(b)]))
-            rhs.append(-sys_.n @ dV)
-            dOM.append(np.broadcast_to(dV, lat.M.shape))
+            dVC, dVM = dV, np.broadcast_to(dV, lat.M.shape)
+            if free_wake:  # the trailing legs turn with the free stream (Tornado)
+                du = dV / V
+                dVC = dV + influence.wake_rotation(lat, lat.C, gamma, sys_.u, du,
+                                                   xscale=sys_.xscale)
+                dVM = dV + influence.wake_rotation(lat, lat.M, gamma, sys_.u, du,
+                                                   xscale=sys_.xscale)
+            rhs.append(-np.einsum("ij,ij->i", np.broadcast_to(dVC, lat.C.shape), sys_.n))
+            dOM.append(dVM)
         elif name in ("p", "q", "r"):
             scale = 2 * V / (aircraft.c if name == "q" else aircraft.b)
             dw = {"p": [-scale, 0, 0], "q": [0, scale, 0], "r": [0, 0, -scale]}[name]

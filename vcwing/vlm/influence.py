@@ -146,3 +146,39 @@ def induced(lat, points, G, u, *, xscale=1.0, chunk=CHUNK):
         out[1, rows] = vy @ G
         out[2, rows] = vz @ G
     return out
+
+
+def wake_rotation(lat, points, gamma, u, du, *, xscale=1.0, chunk=CHUNK):
+    """Velocity change (N_pts, 3) at ``points`` when the semi-infinite trailing legs of
+    circulation ``gamma`` turn by ``du`` (perpendicular to the unit ``u``): the exact
+    derivative of the free-stream-aligned wake's influence,
+
+        d v = [(du x r) / D + (u x r) |r| (du . r) / D^2] / (4 pi),  D = |r| (|r| - u.r),
+
+    summed over the trailing-edge nodes with their net leg strengths."""
+    plan = _Plan(lat, u, xscale)
+    s = plan.s
+    uu, dd = np.asarray(u, float) * s, np.asarray(du, float) * s
+    nu = np.linalg.norm(uu)
+    u1 = uu / nu
+    du1 = dd / nu - u1 * (u1 @ dd) / nu  # derivative of the normalized stretched direction
+    sig = (np.bincount(lat.start_b, weights=gamma, minlength=plan.n_seg)
+           - np.bincount(lat.start_a, weights=gamma, minlength=plan.n_seg))[plan.inf_cols]
+    P = plan.Pinf
+    pts = np.asarray(points, float) * s
+    out = np.empty((len(pts), 3))
+    m = max(1, chunk // max(1, len(P)))
+    for r0 in range(0, len(pts), m):
+        rows = slice(r0, min(r0 + m, len(pts)))
+        r = pts[rows, None, :] - P[None, :, :]
+        nr = np.linalg.norm(r, axis=-1)
+        ur = r @ u1
+        D = nr * (nr - ur)
+        ok = D > _EPS * (nr * nr + _EPS)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv = np.where(ok, 1.0 / D, 0.0)
+        dur = r @ du1
+        term = (np.cross(du1, r) * inv[..., None]
+                + np.cross(u1, r) * (nr * dur * inv * inv)[..., None])
+        out[rows] = np.einsum("e,mec->mc", sig, term) / _FOUR_PI
+    return out
