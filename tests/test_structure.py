@@ -108,6 +108,18 @@ def test_free_response_oscillates_at_natural_frequency():
     assert w[100] == pytest.approx(-0.03, rel=1e-6) and np.allclose(th, 0.0)
 
 
+def test_free_response_matches_python_control_simulation():
+    import control
+
+    g = structure.wing_matrices("dissertation")
+    sys = control.ss(g.state_matrix(), np.zeros((4, 1)), np.eye(4)[2:], np.zeros((2, 1)))
+    t = np.linspace(0, 0.5, 501)
+    sim = control.initial_response(sys, T=t, X0=[0, 0, 0.03, 0.001])
+    w, th = g.free_response(t, 0.03, 0.001)
+    assert np.allclose(sim.outputs[0], w, atol=1e-8) and np.allclose(sim.outputs[1], th,
+                                                                     atol=1e-9)
+
+
 def test_bad_input_raises():
     y = np.array([1.0, 2.0, 3.0])
     good = dict(y=y, m=np.ones(3), Iyy=np.ones(3), EI=np.ones(3), GJ=np.ones(3),

@@ -323,20 +323,15 @@ class GeneralizedMatrices:
 
     def free_response(self, t, w0, theta0, coupled=True):
         """Free response (w(t), theta(t)) at the tip from rest at (w0, theta0) (Figs 4.11,
-        4.12, 5.3, 5.4), by the matrix exponential of :meth:`state_matrix` (exact for this
-        linear undamped system)."""
-        from scipy.linalg import expm
-
+        4.12, 5.3, 5.4): x(t) = V exp(Lambda t) V^-1 x0 from the eigen-decomposition of
+        :meth:`state_matrix` (exact for this linear undamped system; vectorized over t;
+        the tests check it against ``control.initial_response``)."""
         t = np.asarray(t, dtype=float)
-        A = self.state_matrix(coupled)
-        dt = np.diff(t)
-        if t.ndim != 1 or t.size < 2 or np.any(dt <= 0) or not np.allclose(dt, dt[0]):
-            raise ValueError("t must be an increasing, uniformly spaced 1-D array")
-        step = expm(A * dt[0])
-        x = np.empty((t.size, 4))
-        x[0] = expm(A * t[0]) @ np.array([0.0, 0.0, w0, theta0])
-        for i in range(1, t.size):  # time stepping: each step depends on the previous
-            x[i] = step @ x[i - 1]
+        if t.ndim != 1 or t.size < 1 or not np.all(np.isfinite(t)):
+            raise ValueError("t must be a finite 1-D array of times [s]")
+        lam, V = np.linalg.eig(self.state_matrix(coupled))
+        c = np.linalg.solve(V, np.array([0.0, 0.0, w0, theta0], dtype=complex))
+        x = (V[None, :, :] * (np.exp(np.outer(t, lam)) * c)[:, None, :]).sum(-1).real
         return x[:, 2], x[:, 3]
 
     def as_dict(self):
