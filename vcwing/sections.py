@@ -21,8 +21,9 @@ Two methods:
     A, int z^2 dA, int x^2 dA about the EA and the *signed* first moment int (x - d) dA.
 
 :func:`strip_static_moment` applies Eq B.7 (Sea_i = m_i b_i sum_j S_ea,j), the step
-that turns the per-area first moment into the Table B.1 "Sea" column (its units are
-therefore kg m^4 / m^... not m^3; see the notebook, Sec. 5.1 and Appendix B).
+that turns the first moment of area [m^3] into the Table B.1 "Sea" column: kg x m x m^3
+= kg m^4, neither the printed m^3 nor the kg m of a static mass moment (notebook
+Sec. 3.3.4).
 """
 
 from __future__ import annotations
