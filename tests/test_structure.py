@@ -91,6 +91,23 @@ def test_consistent_preset_differs_as_documented():
     assert fb < ft  # the order of the modes flips
 
 
+def test_physical_static_moment_sign_and_size():
+    w = structure.wing_strips()
+    chords = np.full(w.n_strips, 2.0)
+    # EA on the section centroid: no static unbalance
+    from vcwing import sections
+
+    xc = sections.section_properties(2.0, n_trapezoids=400, spacing="cosine")["x_centroid"]
+    assert np.allclose(structure.physical_static_moment(w, chords, xc / 2.0), 0.0, atol=1e-9)
+    S = structure.physical_static_moment(w, chords, 0.5)
+    assert np.all(S > 0)  # CG (0.42 c) ahead of an EA at half chord
+    g = structure.wing_matrices("consistent", static_moment=S)
+    assert g.S == pytest.approx(np.sum(S * structure.bending_mode(w.y, w.semispan)
+                                       * structure.torsion_mode(w.y, w.semispan)))
+    with pytest.raises(ValueError, match="static_moment"):
+        structure.wing_matrices("consistent", static_moment=S[:-1])
+
+
 def test_natural_frequency_is_eigenvalue_of_state_matrix():
     g = structure.wing_matrices("dissertation")
     lam = np.linalg.eigvals(g.state_matrix())

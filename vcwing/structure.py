@@ -46,6 +46,7 @@ __all__ = [
     "BETA_S", "WingStrips", "GeneralizedMatrices", "bending_mode", "torsion_mode",
     "exhaustion_sum", "integrate", "generalized_matrices", "wing_strips", "uniform_strips",
     "wing_matrices", "beam_matrices", "strip_edges", "PRESETS", "option_study",
+    "physical_static_moment",
 ]
 
 BETA_S = 1.875104
@@ -341,7 +342,7 @@ class GeneralizedMatrices:
 
 def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
                          inertia="lumped", torsion_strain="twist_rate", beta_s=BETA_S,
-                         semispan=None) -> GeneralizedMatrices:
+                         semispan=None, static_moment=None) -> GeneralizedMatrices:
     """M, I_theta, S, k_w, k_theta of Eq 3.18-3.22 for ``strips``.
 
     Parameters
@@ -358,6 +359,8 @@ def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
         "twist_rate" -- int GJ (H')^2 dy (St Venant torsion, strain energy 1/2 GJ theta'^2).
     beta_s : first bending eigenvalue (Eq 3.13).
     semispan : overrides ``strips.semispan`` (cantilever length s).
+    static_moment : per-strip static moments replacing ``strips.Sea`` (one per strip),
+        e.g. :func:`physical_static_moment` [kg m]; ``None`` uses Sea as printed.
 
     EI and GJ are section properties (N m^2) and are always interpolated linearly between
     strip centroids.  Static moment: Sea as printed in Table B.1 (units m^3, absolute
@@ -367,6 +370,14 @@ def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
     _choice("integration", integration, ("exhaustion", "quadrature"))
     _choice("inertia", inertia, ("distributed", "lumped"))
     _choice("torsion_strain", torsion_strain, ("curvature", "twist_rate"))
+    if static_moment is not None:
+        sm = np.asarray(static_moment, dtype=float)
+        if sm.shape != strips.y.shape or not np.all(np.isfinite(sm)):
+            raise ValueError(f"static_moment must be finite with one value per strip "
+                             f"({strips.n_strips}), got shape {sm.shape}")
+        strips = WingStrips(y=strips.y, m=strips.m, Iyy=strips.Iyy, EI=strips.EI,
+                            GJ=strips.GJ, Sea=sm, semispan=strips.semispan,
+                            name=strips.name)
     if int(n) != n or n < 1:
         raise ValueError(f"n (number of exhaustion levels) must be an integer >= 1, got {n!r}")
     s = strips.semispan if semispan is None else _positive("semispan", semispan)
@@ -398,6 +409,27 @@ def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
                    torsion_strain=torsion_strain, beta_s=beta_s, strips=strips.name)
     return GeneralizedMatrices(M=M, I_theta=I_theta, S=S, k_w=k_w, k_theta=k_theta,
                                semispan=s, options=options)
+
+
+def physical_static_moment(strips: WingStrips, chords, ea_fraction):
+    """Static mass moment of each strip about its elastic axis, S_i = m_i (d_i - x_cg,i)
+    [kg m], positive when the centre of gravity is ahead of the EA (the sign that makes
+    the kinetic energy of a strip 1/2 m (w' + (d - x_cg) theta')^2 match the +S term of
+    Eq 3.16 with w up and theta nose up).  Uniform density over the NACA 23012 section
+    (centroid from :func:`vcwing.sections.section_properties`), EA at ``ea_fraction`` of
+    each strip chord ``chords`` [m].  The consistent alternative to Table B.1's Sea
+    (an absolute first moment of area times m_i b_i, Eq B.6-B.7)."""
+    from vcwing import sections
+
+    c = np.asarray(chords, dtype=float)
+    if c.shape != strips.y.shape:
+        raise ValueError(f"mismatched strip arrays: chords has {c.size} values, strips "
+                         f"{strips.n_strips}")
+    if not 0.0 <= ea_fraction <= 1.0:
+        raise ValueError(f"ea_fraction must be in [0, 1] (fraction of chord), got "
+                         f"{ea_fraction!r}")
+    x_cg = sections.section_properties(c, n_trapezoids=400, spacing="cosine")["x_centroid"]
+    return strips.m * (ea_fraction * c - x_cg)
 
 
 def _preset(preset, kind, overrides):
