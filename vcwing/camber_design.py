@@ -242,7 +242,7 @@ class SplineLaw(CamberLaw):
 
 
 # ============================================================== optimization (VLM)
-COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
+COEFFICIENTS = ("CL", "CD", "CD_trefftz", "CY", "Cl", "Cm", "Cn")
 
 
 def antisymmetric_limit(limit="published", form="printed"):
@@ -330,9 +330,9 @@ class SplineDesign:
         return self.basis @ np.asarray(x, float)
 
     def solve(self, x):
-        from vcwing import vlm
+        from vcwing import roll
 
-        return vlm.solve(self.aircraft, self.state, delta_k=self.delta_k(x))
+        return roll.solve(self.aircraft, self.state, delta_k=self.delta_k(x))
 
     def law(self, x, scale):
         """The :class:`SplineLaw` of coefficients ``x`` normalized by ``scale``
@@ -349,12 +349,31 @@ class SplineDesign:
 
     def influence_gradient(self):
         """Exact linear sensitivities d(coefficient)/dx at ``x = 0`` from
-        :func:`vcwing.vlm.camber_influence` (one LU factorization), shape (6, n)."""
-        from vcwing import vlm
+        :func:`vcwing.vlm.camber_influence` (one LU factorization): DataFrame, rows the
+        coefficients of ``vlm.COEFFICIENTS``, columns the spline coefficients."""
+        import pandas as pd
 
-        inf = vlm.camber_influence(self.aircraft, self.state)
-        D = _influence_matrix(inf, len(self.stations))
-        return D @ self.basis
+        from vcwing import roll, vlm
+
+        inf = vlm.camber_influence(self.aircraft, self.state,
+                                   lattice=roll.solver_lattice(self.aircraft, self.state))
+        D = _influence_matrix(inf, len(self.stations), vlm.COEFFICIENTS)
+        return pd.DataFrame(D @ self.basis, index=list(vlm.COEFFICIENTS))
+
+    def gradient_check(self):
+        """Fitted model's gradient at 0 against :meth:`influence_gradient`: DataFrame per
+        coefficient with the largest absolute difference and the largest exact gradient
+        (CL, CD, Cm have zero gradient for an antisymmetric law: symmetry)."""
+        import pandas as pd
+
+        exact = self.influence_gradient()
+        resp = self.response()
+        rows = {}
+        for name in exact.index:
+            e = exact.loc[name].to_numpy()
+            rows[name] = {"max |fit - exact|": float(np.max(np.abs(
+                resp.g[resp.index(name)] - e))), "max |exact|": float(np.max(np.abs(e)))}
+        return pd.DataFrame(rows).T
 
 
 def _influence_matrix(inf, n_strips, names=COEFFICIENTS):
@@ -394,12 +413,12 @@ def spline_design(aircraft, state, *, n_coeffs=8, degree=3, b0=None):
 
 def actuation_stations(aircraft, stations=None, surface="wing"):
     """``(b0, bf, semispan)`` [m] of the aircraft's Eq 3.10 law (Figure 3.8,
-    ``aircraft.variable_camber``) and the projected semi-span of ``surface``."""
+    ``aircraft.variable_camber``); ``semispan = b/2`` of the reference span, as
+    :func:`vcwing.vlm.solve` uses for Eq 3.10."""
     vc = getattr(aircraft, "variable_camber", None)
     if vc is None:
         raise ValueError("aircraft defines no Eq 3.10 law (aircraft.variable_camber is None)")
-    le = aircraft.surface(surface).stations()["le"]
-    return float(vc.b0), float(vc.bf), float(le[-1][1])
+    return float(vc.b0), float(vc.bf), float(aircraft.b) / 2.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -468,10 +487,15 @@ def optimize_max_roll(design, *, limit="published", root_zero=True):
     return _finish(design, "max |Cl|", sol, lim, resp)
 
 
-def optimize_min_drag(design, Cl_required, *, limit="published", root_zero=True):
+def optimize_min_drag(design, Cl_required, *, limit="published", root_zero=True,
+                      drag="CD_trefftz"):
     """Coefficients giving ``|Cl| = |Cl_required|`` (in the roll direction of positive
-    actuation) at least drag ``CD`` (the induced-drag penalty ``CD - CD(0)``), with
-    ``|delta_k| <= limit`` at every station.  SLSQP, exact model gradients."""
+    actuation) at least induced drag, with ``|delta_k| <= limit`` at every station.
+
+    ``drag="CD_trefftz"`` (default): the far-field induced drag, a positive semi-definite
+    quadratic form of the circulation, so the problem is a convex QP; ``"CD"``: the
+    near-field (Kutta-Joukowski) drag, whose quadratic form need not be definite.
+    SLSQP with the exact model gradients."""
     from scipy.optimize import minimize
 
     lim = antisymmetric_limit(limit) if isinstance(limit, str) else float(limit)
@@ -485,7 +509,8 @@ def optimize_min_drag(design, Cl_required, *, limit="published", root_zero=True)
     x0 = best.x * target / abs(best.predicted["Cl"])
     cons = [dict(type="eq", fun=lambda x: s * resp.value(x, "Cl") - target,
                  jac=lambda x: s * resp.grad(x, "Cl"))]
-    sol = minimize(lambda x: resp.value(x, "CD"), x0, jac=lambda x: resp.grad(x, "CD"),
+    resp.index(drag)
+    sol = minimize(lambda x: resp.value(x, drag), x0, jac=lambda x: resp.grad(x, drag),
                    method="SLSQP", bounds=_bounds(design, lim, root_zero),
                    constraints=cons, options=dict(ftol=1e-14, maxiter=300))
-    return _finish(design, f"min CD at |Cl| = {target:.4g}", sol, lim, resp)
+    return _finish(design, f"min {drag} at |Cl| = {target:.4g}", sol, lim, resp)

@@ -169,13 +169,41 @@ class RollModel:
 WING = "wing"  # name of the main wing in vlm.solve(...).strips["surface"]
 CONTROLS = ("aileron", "camber")
 MAPPINGS = ("linear", "table", "increment")
-COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
+COEFFICIENTS = ("CL", "CD", "CD_trefftz", "CY", "Cl", "Cm", "Cn")
 
 
 def _vlm():
     from vcwing import vlm
 
     return vlm
+
+
+_LATTICES: dict = {}
+
+
+def solve(aircraft, state, delta_k=None):
+    """:func:`vcwing.vlm.solve` with the influence kernel cached per aircraft, alpha and
+    beta (:mod:`vcwing.vlm_cache`; identical results, about ten times faster when
+    sweeping a control)."""
+    from vcwing import vlm_cache
+
+    return vlm_cache.solver(aircraft, state).solve(state, delta_k)
+
+
+def solver_lattice(aircraft, state):
+    """The lattice of the cached solver of ``aircraft`` at ``state``."""
+    from vcwing import vlm_cache
+
+    return vlm_cache.solver(aircraft, state).lattice
+
+
+def _lattice(aircraft):
+    hit = _LATTICES.get(id(aircraft))
+    if hit is None or hit[0] is not aircraft:
+        if len(_LATTICES) > 8:
+            _LATTICES.clear()
+        hit = _LATTICES[id(aircraft)] = (aircraft, _vlm().build_lattice(aircraft))
+    return hit[1]
 
 
 def _check_control(control):
@@ -194,9 +222,14 @@ def wing_strips(result, surface=WING):
     return w
 
 
-def wing_stations(aircraft, state):
-    """Signed spanwise stations y [m] of the wing strips, in ``delta_k`` order."""
-    return wing_strips(_vlm().solve(aircraft, state))["y"].to_numpy(dtype=float)
+def wing_stations(aircraft, state=None):
+    """Signed spanwise stations y [m] of the variable-camber strips, in the order
+    ``vlm.solve(..., delta_k=...)`` expects (left tip to right tip)."""
+    from vcwing.vlm.solve import camber_strips
+
+    solve_lattice = _lattice(aircraft)
+    idx = camber_strips(solve_lattice)
+    return np.asarray(solve_lattice.strips["y"], dtype=float)[idx]
 
 
 def solve_control(aircraft, state, control, value, *, law=None, stations=None):
@@ -208,16 +241,15 @@ def solve_control(aircraft, state, control, value, *, law=None, stations=None):
     strip stations (from :func:`wing_stations`) to skip one solve when sweeping.
     """
     _check_control(control)
-    vlm = _vlm()
     value = float(value)
     if not np.isfinite(value):
         raise ValueError(f"value of {control} must be finite, got {value!r}")
     if control == "aileron":
-        return vlm.solve(aircraft, replace(state, delta_a=value))
+        return solve(aircraft, replace(state, delta_a=value))
     if law is None:
-        return vlm.solve(aircraft, replace(state, delta_c=value))
+        return solve(aircraft, replace(state, delta_c=value))
     y = wing_stations(aircraft, state) if stations is None else stations
-    return vlm.solve(aircraft, replace(state, delta_c=value), delta_k=law.delta_k(y, value))
+    return solve(aircraft, replace(state, delta_c=value), delta_k=law.delta_k(y, value))
 
 
 def sweep(aircraft, state, control, values, *, law=None, mapping="linear"):
@@ -256,8 +288,8 @@ def equivalent_deflections():
     ``(delta_a [rad], delta_c [-])`` read from ``data/quoted_values.csv``."""
     from vcwing import data
 
-    return (np.radians(data.quoted("delta_a_max_camber_deg").value),
-            data.quoted("delta_c_max_camber").value)
+    return (np.radians(data.quoted("delta_a_at_limit_deg").value),
+            data.quoted("delta_c_at_limit").value)
 
 
 def max_camber_pct(values, control, *, mapping="linear", hinge=None, form="printed"):
@@ -337,17 +369,25 @@ def aileron_hinge(aircraft=None):
 
 
 # ============================================================== smoothness and drag
-def load_jumps(result, surface=WING):
+def load_jumps(result, surface=WING, base=None):
     """Jumps of the spanwise load ``c cl`` [m] between neighbouring strips of each wing.
 
-    Returns a DataFrame (side, y_inner, y_outer, jump) sorted by ``|jump|`` descending;
-    ``jump = (c cl)_outer - (c cl)_inner``.  The largest ``|jump|`` is the smoothness
-    measure of Sec. 5.2.1 made quantitative (an aileron edge shows as a spike).
+    ``base``: a reference solution (e.g. the undeflected aircraft) whose load is
+    subtracted first, so that the jumps are those of the load *added by the control*
+    (the undeflected wing has its own steps at the fuselage junction and partition
+    breaks).  Returns a DataFrame (side, y_inner, y_outer, jump) sorted by ``|jump|``
+    descending; ``jump = load_outer - load_inner``.  The largest ``|jump|`` makes the
+    smoothness claim of Sec. 5.2.1 quantitative (an aileron edge shows as a step).
     """
     import pandas as pd
 
     w = wing_strips(result, surface)
     load = w["chord"].to_numpy(float) * w["cl"].to_numpy(float)
+    if base is not None:
+        wb = wing_strips(base, surface)
+        if not np.array_equal(wb["y"].to_numpy(), w["y"].to_numpy()):
+            raise ValueError("base solution has different wing strips than result")
+        load = load - wb["chord"].to_numpy(float) * wb["cl"].to_numpy(float)
     y = w["y"].to_numpy(float)
     out = []
     for side, mask in (("right", y > 0), ("left", y < 0)):
@@ -360,9 +400,10 @@ def load_jumps(result, surface=WING):
         drop=True)
 
 
-def max_load_jump(result, surface=WING):
-    """Largest ``|(c cl)_{i+1} - (c cl)_i|`` [m] between neighbouring wing strips."""
-    return float(load_jumps(result, surface)["jump"].abs().max())
+def max_load_jump(result, surface=WING, base=None):
+    """Largest ``|load_{i+1} - load_i|`` [m] of ``c cl`` between neighbouring wing strips
+    (of the load added to ``base`` when given, :func:`load_jumps`)."""
+    return float(load_jumps(result, surface, base)["jump"].abs().max())
 
 
 def roll_damping(aircraft, state, *, p_hat=0.01):
@@ -372,11 +413,10 @@ def roll_damping(aircraft, state, *, p_hat=0.01):
     ``b`` is the wing reference span of the VLM result (``result.b_ref``) if it has one,
     else the span of the wing strips.
     """
-    vlm = _vlm()
     b = reference_span(aircraft, state)
     p = float(p_hat) * 2.0 * state.V / b
-    hi = vlm.solve(aircraft, replace(state, p=state.p + p)).Cl
-    lo = vlm.solve(aircraft, replace(state, p=state.p - p)).Cl
+    hi = solve(aircraft, replace(state, p=state.p + p)).Cl
+    lo = solve(aircraft, replace(state, p=state.p - p)).Cl
     return (hi - lo) / (2.0 * float(p_hat))
 
 
@@ -397,21 +437,26 @@ def reference_span(aircraft, state=None):
 
 # ============================================================== comparisons
 def _setting_for_cl(aircraft, state, control, Cl_target, law=None, probe=None):
-    """Setting of ``control`` whose rolling moment equals ``Cl_target`` (secant on two
-    solves, refined once; the lattice is linear or nearly so in the control)."""
+    """Setting of ``control`` whose rolling moment equals ``Cl_target`` (secant through
+    the zero setting, iterated; the lattice is nearly linear in the control).  Iterates
+    are kept within the control's range, so a target beyond it returns the range end."""
     probe = (np.radians(5.0) if control == "aileron" else 1.0) if probe is None else probe
+    if control == "aileron":
+        lo, hi = aircraft.control_limits().get("delta_a", (-np.inf, np.inf))
+    else:
+        lo, hi = aircraft.variable_camber.limits
     st = wing_stations(aircraft, state) if (control == "camber" and law is not None) else None
     c0 = solve_control(aircraft, state, control, 0.0, law=law, stations=st).Cl
     v = probe
-    for _ in range(3):
+    for _ in range(4):
         c1 = solve_control(aircraft, state, control, v, law=law, stations=st).Cl
         if c1 == c0:
             raise ValueError(f"{control} produces no rolling moment; cannot match Cl")
-        v_new = v * (Cl_target - c0) / (c1 - c0)
-        if abs(v_new - v) <= 1e-10 * max(1.0, abs(v)):
+        v_new = float(np.clip(v * (Cl_target - c0) / (c1 - c0), lo, hi))
+        if abs(v_new - v) <= 1e-9 * max(1.0, abs(v)):
             break
         v = v_new
-    return v
+    return v_new
 
 
 def equal_roll_comparison(aircraft, state, Cl_target, cases):
@@ -421,7 +466,8 @@ def equal_roll_comparison(aircraft, state, Cl_target, cases):
 
     ``cases``: mapping label -> ``("aileron", None)`` or ``("camber", law_or_None)``.
     Returns a DataFrame indexed by label with columns setting, setting_unit, within_limit,
-    Cl, CD_penalty, CY, Cn, max_jump.
+    Cl, CD_penalty (near-field CD), CDi_trefftz_penalty (far field), CY, Cn and max_jump
+    (largest strip-to-strip jump of the added load c cl [m]).
     """
     import pandas as pd
 
@@ -429,7 +475,7 @@ def equal_roll_comparison(aircraft, state, Cl_target, cases):
 
     lim_c = camber_design.antisymmetric_limit("published")
     rows = {}
-    base = _vlm().solve(aircraft, replace(state, delta_a=0.0, delta_c=0.0))
+    base = solve(aircraft, replace(state, delta_a=0.0, delta_c=0.0))
     for label, (control, law) in cases.items():
         v = _setting_for_cl(aircraft, state, control, Cl_target, law)
         st = wing_stations(aircraft, state) if (control == "camber" and law is not None) \
@@ -441,8 +487,9 @@ def equal_roll_comparison(aircraft, state, Cl_target, cases):
         else:
             ok, unit, shown = abs(v) <= lim_c, "-", v
         rows[label] = dict(setting=shown, setting_unit=unit, within_limit=bool(ok), Cl=r.Cl,
-                           CD_penalty=r.CD - base.CD, CY=r.CY, Cn=r.Cn,
-                           max_jump=max_load_jump(r))
+                           CD_penalty=r.CD - base.CD,
+                           CDi_trefftz_penalty=r.CD_trefftz - base.CD_trefftz,
+                           CY=r.CY, Cn=r.Cn, max_jump=max_load_jump(r, base=base))
     return pd.DataFrame.from_dict(rows, orient="index")
 
 
