@@ -63,3 +63,15 @@ def test_bad_input_raises():
                       EI=np.ones(2), GJ=np.ones(2))
     with pytest.raises(ValueError, match="n_modes"):
         fem.modes(fem.beam_model(_uniform(), 1), 0)
+
+
+def test_static_response_exact_for_uniform_and_piecewise_beams():
+    u = _uniform()
+    m = fem.beam_model(u, 1, distribution="dissertation")
+    w, th = fem.static_response(m, 1000.0, 1000.0)
+    assert np.allclose(w, beam.static_deflection(m.nodes, 1000.0, 5.883e6, S), rtol=1e-9)
+    assert np.allclose(th, beam.static_twist(m.nodes, 1000.0, 8.587e6), rtol=1e-9)
+    # non-uniform shaft: theta(s) = M sum(l_e / GJ_e)
+    wing = fem.beam_model(structure.wing_strips(), 2)
+    _, th = fem.static_response(wing, 0.0, 1000.0)
+    assert th[-1] == pytest.approx(1000.0 * np.sum(wing.lengths / wing.GJ), rel=1e-10)

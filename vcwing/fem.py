@@ -33,7 +33,7 @@ from scipy.linalg import eigh
 
 from vcwing import structure
 
-__all__ = ["BeamModel", "FEModes", "beam_model", "modes", "convergence",
+__all__ = ["BeamModel", "FEModes", "beam_model", "modes", "convergence", "static_response",
            "rayleigh_frequency", "mac"]
 
 DISTRIBUTIONS = ("strip", "dissertation")
@@ -198,3 +198,20 @@ def mac(phi, psi) -> float:
     if phi.shape != psi.shape:
         raise ValueError(f"shapes differ: {phi.shape} vs {psi.shape}")
     return float((phi @ psi) ** 2 / ((phi @ phi) * (psi @ psi)))
+
+
+def static_response(model: BeamModel, force=1000.0, moment=1000.0):
+    """Static deflection w(y) [m] and twist theta(y) [rad] at the nodes under a tip force
+    [N] and tip torque [N m] (Sec. 4.2.2 loads).  Hermite elements reproduce the cubic
+    static shape of each uniform element exactly, linear torsion elements the linear
+    twist, so the nodal values are exact for piecewise-constant EI and GJ (for a uniform
+    beam: Eq 4.9 and 4.13)."""
+    Kb, _ = model.bending_matrices()
+    fb = np.zeros(Kb.shape[0])
+    fb[-2] = force
+    w = np.concatenate([[0.0], np.linalg.solve(Kb, fb)[0::2]])
+    Kt, _ = model.torsion_matrices()
+    ft = np.zeros(Kt.shape[0])
+    ft[-1] = moment
+    th = np.concatenate([[0.0], np.linalg.solve(Kt, ft)])
+    return w, th
