@@ -34,6 +34,11 @@ The consistent alternative: ``integration="quadrature"`` (composite Gauss-Legend
 converged), ``inertia="lumped"`` (M = sum m_i W(y_i)^2 etc.: strip masses and inertias
 are lumped at the strip centroids) and ``torsion_strain="twist_rate"`` (St Venant torsion:
 strain energy 1/2 integral GJ (theta')^2 dy, so k_theta = integral GJ (H')^2 dy).
+
+Static moment: both presets use Table B.1's Sea as printed (non-negative; printed in m^3,
+by Eq B.7 an absolute first moment of area times m_i b_i, i.e. kg m^4), which moves the
+natural frequencies by < 0.1 %.  :func:`physical_static_moment` gives a consistent
+S_i = m_i (d_i - x_cg,i) [kg m] for ``static_moment=``.
 """
 
 from __future__ import annotations
@@ -363,9 +368,9 @@ def generalized_matrices(strips: WingStrips, *, integration="quadrature", n=4,
         e.g. :func:`physical_static_moment` [kg m]; ``None`` uses Sea as printed.
 
     EI and GJ are section properties (N m^2) and are always interpolated linearly between
-    strip centroids.  Static moment: Sea as printed in Table B.1 (units m^3, absolute
-    distances, Eq B.6-B.7); its sign convention only affects the sign of S, not the
-    natural frequencies.
+    strip centroids.  Static moment: Sea as printed in Table B.1 (printed m^3; kg m^4 by
+    Eq B.7, absolute distances of Eq B.6); its sign convention only affects the sign of S,
+    not the natural frequencies.
     """
     _choice("integration", integration, ("exhaustion", "quadrature"))
     _choice("inertia", inertia, ("distributed", "lumped"))
