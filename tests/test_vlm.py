@@ -95,3 +95,28 @@ def test_bad_input():
         vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0, delta_c=3.0))
     with pytest.raises(ValueError, match="delta_k"):
         vlm.solve(ac, vlm.FlightState(alpha=0.1, V=58.0), delta_k=np.zeros(3))
+
+
+def test_mirror_shortcut_matches_direct_evaluation():
+    """The half-rows mirror shortcut (symmetric lattice, wake in the plane of symmetry)
+    equals the direct Biot-Savart evaluation for arbitrary (asymmetric) normals and
+    circulations, fin and fuselage plates in the plane of symmetry included."""
+    from vcwing.vlm import influence
+
+    ac = vcwing.citation_v(span_factor=0.5, chord_factor=0.5)
+    lat = vlm.build_lattice(ac)
+    assert lat.mirror is not None and lat.centre.any()
+    rng = np.random.default_rng(0)
+    n = rng.normal(size=lat.C.shape)
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    u = np.array([math.cos(0.2), 0.0, math.sin(0.2)])
+    (A,) = influence.normal_wash(lat, lat.C, [n], u)
+    direct = np.vstack([v[0] for _, v in influence.blocks(lat, lat.C, u, dirs=[n])])
+    assert np.allclose(A, direct, rtol=1e-12, atol=1e-12)
+    G = rng.normal(size=(lat.n_panels, 2))
+    vb = influence.induced_at_bound(lat, G, u)
+    full = np.stack([np.vstack([v[c] for _, v in influence.blocks(lat, lat.M, u)]) @ G
+                     for c in range(3)])
+    lhat = (lat.B - lat.A) / np.linalg.norm(lat.B - lat.A, axis=1, keepdims=True)
+    perp = full - np.einsum("cik,ic->ik", full, lhat)[None] * lhat.T[:, :, None]
+    assert np.allclose(vb, perp, rtol=1e-10, atol=1e-10)

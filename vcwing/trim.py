@@ -82,11 +82,13 @@ def level_flight(aircraft: Aircraft, mass: float, V: float, h: float, *,
                  method: str = "vlm", coefficients: dict | None = None,
                  rho: float | None = None, g: float = G0, tol: float = 1e-10,
                  max_iter: int = 20, alpha0: float = math.radians(5.0),
-                 prandtl_glauert: bool = False) -> Trim:
+                 prandtl_glauert: bool = False, wake=None) -> Trim:
     """Trim ``aircraft`` of ``mass`` [kg] in level flight at ``V`` [m/s], ``h`` [m]
     (Eq 4.1).  ``method="vlm"``: Newton on the lattice (exact Jacobian; converges to
     ``tol`` in CL and Cm).  ``method="linear"``: Eq 4.1 with ``coefficients`` (keys
     CL0, CL_alpha, CL_de, Cm0, Cm_alpha, Cm_de; per rad).  ``rho`` overrides ISA.
+    ``wake``: trailing-leg direction passed to the lattice (None: along the free stream,
+    Tornado; ``(1, 0, 0)``: fixed along the body x axis, AVL-like).
     Raises ValueError if the trim elevator lies outside the elevator limits."""
     _check(mass, V, h)
     state = FlightState(alpha=0.0, V=V, h=h, rho=rho)
@@ -110,7 +112,7 @@ def level_flight(aircraft: Aircraft, mass: float, V: float, h: float, *,
         it += 1
         st = state.with_(alpha=float(x[0]), delta_e=float(np.clip(x[1], lo, hi)))
         lin = linearize(aircraft, st, inputs=("alpha", "delta_e"), lattice=lat,
-                        prandtl_glauert=prandtl_glauert)
+                        prandtl_glauert=prandtl_glauert, wake=wake)
         s = lin.solution
         r = np.array([s.CL - CLr, s.Cm])
         if np.max(np.abs(r)) < tol:

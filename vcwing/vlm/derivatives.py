@@ -108,6 +108,16 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
     V, a, b = state.V, state.alpha, state.beta
     rhs, dOM, names = [], [], []
     zeros_M = np.zeros_like(lat.M)
+    wr = {}
+    if free_wake:  # the trailing legs turn with the free stream (Tornado)
+        flow = [n for n in inputs if n in ("alpha", "beta")]
+        dus = [np.array([-math.sin(a) * math.cos(b), 0.0, math.cos(a) * math.cos(b)])
+               if n == "alpha" else np.array([-math.cos(a) * math.sin(b), -math.cos(b),
+                                              -math.sin(a) * math.sin(b)]) for n in flow]
+        if flow:
+            (onc, onm) = influence.wake_rotation(lat, [lat.C, lat.M], gamma, sys_.u, dus,
+                                                 xscale=sys_.xscale)
+            wr = {n: (onc[i], onm[i]) for i, n in enumerate(flow)}
     for name in inputs:
         if name in ("alpha", "beta"):
             dV = (V * np.array([-math.sin(a) * math.cos(b), 0.0, math.cos(a) * math.cos(b)])
@@ -115,12 +125,9 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
                   V * np.array([-math.cos(a) * math.sin(b), -math.cos(b),
                                 -math.sin(a) * math.sin(b)]))
             dVC, dVM = dV, np.broadcast_to(dV, lat.M.shape)
-            if free_wake:  # the trailing legs turn with the free stream (Tornado)
-                du = dV / V
-                dVC = dV + influence.wake_rotation(lat, lat.C, gamma, sys_.u, du,
-                                                   xscale=sys_.xscale)
-                dVM = dV + influence.wake_rotation(lat, lat.M, gamma, sys_.u, du,
-                                                   xscale=sys_.xscale)
+            if name in wr:  # wake rotation per unit angle, times V (legs scale with V)
+                dVC = dV + wr[name][0]
+                dVM = dV + wr[name][1]
             rhs.append(-np.einsum("ij,ij->i", np.broadcast_to(dVC, lat.C.shape), sys_.n))
             dOM.append(dVM)
         elif name in ("p", "q", "r"):

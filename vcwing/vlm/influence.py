@@ -13,124 +13,237 @@ Points on a segment or on its extension inside the segment (self-induction of a 
 vortex at its own midpoint) get zero.  A horseshoe of panel j is
 ``-SI(TE_a) - chain_a(k..TE) + bound(A->B) + chain_b(k..TE) + SI(TE_b)``; the chordwise
 chains are shared by all panels of an edge, so they are computed once per elementary
-edge segment and combined by cumulative sums (about 2.2 segment evaluations per panel
-instead of 5).  Work is done in row chunks of about ``CHUNK`` point-panel pairs, so the
-memory is O(N^2) only in the output matrices.
+edge segment and combined by cumulative sums; the distances from a point to all vortex
+points are computed once and the chain and bound segments are formed from views of them
+(about 2.2 segment kernels per panel instead of 5).  Projections on the row normals are
+taken before the sums.  Work is done in row chunks of about ``CHUNK`` point-vertex pairs
+(cache sized), so the memory is O(N^2) only in the output matrices.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-CHUNK = 1 << 20
+CHUNK = 1 << 17
 _EPS = 1e-12
 _FOUR_PI = 4.0 * np.pi
 
 
-def _finite_segments(x, y, z, P, Q):
-    """(m, K) velocity components at points (m,1 columns) from segments P->Q (K, 3)."""
-    r1x, r1y, r1z = x - P[:, 0], y - P[:, 1], z - P[:, 2]
-    r2x, r2y, r2z = x - Q[:, 0], y - Q[:, 1], z - Q[:, 2]
-    n1 = np.sqrt(r1x * r1x + r1y * r1y + r1z * r1z)
-    n2 = np.sqrt(r2x * r2x + r2y * r2y + r2z * r2z)
+def _segment_factor(r1, r2, n1, n2):
+    """f = (|r1| + |r2|) / (4 pi |r1||r2| (|r1||r2| + r1.r2)), 0 on the segment line
+    inside the segment or at its ends; and the cross product r1 x r2 (components)."""
+    r1x, r1y, r1z = r1
+    r2x, r2y, r2z = r2
     n12 = n1 * n2
     den = r1x * r2x
     den += r1y * r2y
     den += r1z * r2z
     den += n12
-    # den = |r1||r2| + r1.r2 -> 0 on the segment; |r1||r2| -> 0 at its ends
     bad = den <= _EPS * (n12 + _EPS)
     den *= n12
-    n1 += n2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        f = np.divide(n1, den, out=np.zeros_like(den), where=~bad)
+    den[bad] = np.inf
+    f = n1 + n2
+    f /= den
     f *= 1.0 / _FOUR_PI
-    vx = r1y * r2z
-    vx -= r1z * r2y
-    vx *= f
-    vy = r1z * r2x
-    vy -= r1x * r2z
-    vy *= f
-    vz = r1x * r2y
-    vz -= r1y * r2x
-    vz *= f
-    return vx, vy, vz
+    cx = r1y * r2z
+    cx -= r1z * r2y
+    cy = r1z * r2x
+    cy -= r1x * r2z
+    cz = r1x * r2y
+    cz -= r1y * r2x
+    return f, cx, cy, cz
 
 
-def _semi_infinite(x, y, z, P, u):
-    """(m, K) velocity components from semi-infinite lines starting at P (K, 3) along u."""
-    rx, ry, rz = x - P[:, 0], y - P[:, 1], z - P[:, 2]
-    nr = np.sqrt(rx * rx + ry * ry + rz * rz)
-    ur = u[0] * rx + u[1] * ry + u[2] * rz
-    den = nr * (nr - ur)
-    bad = den <= _EPS * (nr * nr + _EPS)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        f = np.divide(1.0 / _FOUR_PI, den, out=np.zeros_like(den), where=~bad)
-    vx = (u[1] * rz - u[2] * ry) * f
-    vy = (u[2] * rx - u[0] * rz) * f
-    vz = (u[0] * ry - u[1] * rx) * f
-    return vx, vy, vz
+def _project(f, cx, cy, cz, dirs):
+    """Velocity components (dirs None) or projections on per-row directions."""
+    if dirs is None:
+        return [cx * f, cy * f, cz * f]
+    out = []
+    for d in dirs:
+        v = cx * d[0]
+        v += cy * d[1]
+        v += cz * d[2]
+        v *= f
+        out.append(v)
+    return out
 
 
 class _Plan:
-    """Index bookkeeping shared by all blocks of one lattice."""
+    """Index bookkeeping shared by all chunks of one lattice."""
 
     def __init__(self, lat, u, xscale):
         s = np.array([xscale, 1.0, 1.0])
-        self.A, self.B = lat.A * s, lat.B * s
-        self.P, self.Q = lat.seg_P * s, lat.seg_Q * s
-        self.inf_cols = np.unique(np.concatenate([lat.start_a, lat.start_b]))
-        fin = np.ones(len(lat.seg_P), bool)
-        fin[self.inf_cols] = False
-        self.fin_cols = np.flatnonzero(fin)
-        self.Pinf = self.P[self.inf_cols]
+        self.s = s
+        self.pts = lat.seg_P * s
+        self.L = len(self.pts)
+        self.starts = np.unique(np.concatenate([lat.start_a, lat.start_b]))
+        self.Pinf = self.pts[self.starts]
         uu = np.asarray(u, float) * s
         self.u = uu / np.linalg.norm(uu)
-        # cumulative-sum gathers: chain(e,k) + SI(e) = cs[pos + 1] - cs[start]
-        self.ib1, self.sb = lat.ib + 1, lat.start_b
-        self.ia1, self.sa = lat.ia + 1, lat.start_a
-        self.n_seg = len(lat.seg_P)
+        self.ia, self.ib = lat.ia, lat.ib
+        self.ia1, self.ib1 = lat.ia + 1, lat.ib + 1
+        self.sa, self.sb = lat.start_a, lat.start_b
+        self.blocks = lat.seg_blocks
         self.n = len(lat.A)
-        self.s = s
 
 
-def blocks(lat, points, u, *, xscale=1.0, chunk=CHUNK):
-    """Yield ``(rows, vx, vy, vz)``: velocity at ``points[rows]`` per unit circulation of
-    every horseshoe, arrays (m, N).  ``u``: wake direction (unit, free stream); ``xscale``
-    stretches x (Prandtl-Glauert, 1/beta)."""
+def _chunk_values(plan, x, y, z, dirs):
+    """Per-panel induced velocities (or projections) at the points of one chunk."""
+    P = plan.pts
+    rx = x - P[:, 0]
+    ry = y - P[:, 1]
+    rz = z - P[:, 2]
+    rn = np.sqrt(rx * rx + ry * ry + rz * rz)
+    # chordwise legs: column c (>= 1) joins point c (fore) to point c - 1 (aft)
+    f, cx, cy, cz = _segment_factor((rx[:, 1:], ry[:, 1:], rz[:, 1:]),
+                                    (rx[:, :-1], ry[:, :-1], rz[:, :-1]),
+                                    rn[:, 1:], rn[:, :-1])
+    chain = _project(f, cx, cy, cz, dirs)
+    # semi-infinite legs from the group starts (trailing-edge points) along u
+    st = plan.starts
+    u = plan.u
+    sx, sy, sz, sn = rx[:, st], ry[:, st], rz[:, st], rn[:, st]
+    ur = u[0] * sx + u[1] * sy + u[2] * sz
+    den = sn * (sn - ur)
+    den[den <= _EPS * (sn * sn + _EPS)] = np.inf
+    g = (1.0 / _FOUR_PI) / den
+    inf = _project(g, u[1] * sz - u[2] * sy, u[2] * sx - u[0] * sz, u[0] * sy - u[1] * sx,
+                   dirs)
+    # bound vortices: point c (edge e) to point c + nc + 1 (edge e + 1), per block
+    m = x.shape[0]
+    ncomp = len(chain)
+    bound = [np.zeros((m, plan.L)) for _ in range(ncomp)]
+    for b0, ne, nc in plan.blocks:
+        w = nc + 1
+        a = slice(b0, b0 + (ne - 1) * w)
+        b = slice(b0 + w, b0 + ne * w)
+        fb, bx, by, bz = _segment_factor((rx[:, a], ry[:, a], rz[:, a]),
+                                         (rx[:, b], ry[:, b], rz[:, b]), rn[:, a], rn[:, b])
+        for out, v in zip(bound, _project(fb, bx, by, bz, dirs), strict=True):
+            out[:, a] = v
+    res = []
+    for c, i, bnd in zip(chain, inf, bound, strict=True):
+        full = np.empty((m, plan.L + 1))
+        full[:, 0] = 0.0
+        full[:, 2:] = c
+        full[:, 1 + st] = i
+        np.cumsum(full, axis=1, out=full)
+        v = bnd[:, plan.ia]
+        v += full[:, plan.ib1]
+        v -= full[:, plan.sb]
+        v -= full[:, plan.ia1]
+        v += full[:, plan.sa]
+        res.append(v)
+    return res
+
+
+def blocks(lat, points, u, *, dirs=None, xscale=1.0, chunk=CHUNK):
+    """Yield ``(rows, values)`` for chunks of ``points``: per unit circulation of every
+    horseshoe, the induced velocity components ``[vx, vy, vz]`` (``dirs`` None) or its
+    projections ``[v . d[rows] for d in dirs]``, each (m, N).  ``u``: wake direction
+    (free stream); ``xscale`` stretches x (Prandtl-Glauert, 1/beta)."""
     plan = _Plan(lat, u, xscale)
     pts = np.asarray(points, float) * plan.s
-    m = max(1, chunk // (plan.n_seg + plan.n))
+    m = max(1, chunk // (plan.L + 1))
+    dirs_all = None if dirs is None else [np.asarray(d, float) for d in dirs]
     for r0 in range(0, len(pts), m):
         rows = slice(r0, min(r0 + m, len(pts)))
-        x = pts[rows, 0:1]
-        y = pts[rows, 1:2]
-        z = pts[rows, 2:3]
-        vals = []
-        fx, fy, fz = _finite_segments(x, y, z, plan.P[plan.fin_cols], plan.Q[plan.fin_cols])
-        ix, iy, iz = _semi_infinite(x, y, z, plan.Pinf, plan.u)
-        bx, by, bz = _finite_segments(x, y, z, plan.A, plan.B)
-        for f, i, b in ((fx, ix, bx), (fy, iy, by), (fz, iz, bz)):
-            full = np.zeros((f.shape[0], plan.n_seg + 1))
-            full[:, 1 + plan.fin_cols] = f
-            full[:, 1 + plan.inf_cols] = i
-            np.cumsum(full, axis=1, out=full)
-            b += full[:, plan.ib1]
-            b -= full[:, plan.sb]
-            b -= full[:, plan.ia1]
-            b += full[:, plan.sa]
-            vals.append(b)
-        yield rows, vals[0], vals[1], vals[2]
+        d = None if dirs_all is None else [tuple(dd[rows, k:k + 1] for k in range(3))
+                                           for dd in dirs_all]
+        yield rows, _chunk_values(plan, pts[rows, 0:1], pts[rows, 1:2], pts[rows, 2:3], d)
 
 
-def normal_wash(lat, points, directions, u, *, xscale=1.0, chunk=CHUNK):
+_MIRROR = np.array([1.0, -1.0, 1.0])
+
+
+def _symmetric(lat, points, u):
+    """Row sets for the mirror shortcut, or None.  With a mirror-symmetric lattice and a
+    wake in the plane of symmetry (u_y = 0), the velocity of panel j at the mirror image
+    X' of X is ``v_j(X') = s_j M v_mirror(j)(X)`` (M = diag(1, -1, 1); s = +1 for mirrored
+    panel pairs, whose vortex paths run mirrored and reversed, -1 for panels in the plane
+    of symmetry), so only the rows with y >= 0 are computed."""
+    if lat.mirror is None or abs(u[1]) > 1e-15:
+        return None
+    pts = np.asarray(points)
+    if pts.shape != lat.C.shape or not (np.array_equal(pts, lat.C)
+                                        or np.array_equal(pts, lat.M)):
+        return None
+    keep = lat.centre | (pts[:, 1] > 0)
+    K = np.flatnonzero(keep)
+    pair = K[~lat.centre[K]]
+    sign = np.where(lat.centre, -1.0, 1.0)
+    return K, pair, lat.mirror[pair], sign
+
+
+class _LazyDot:
+    """Matrix-vector product with a normal-wash matrix kept in its computed (half) form."""
+
+    def __init__(self, n, full=None, K=None, direct=None, img=None, mirrored=None,
+                 mirror=None, sign=None):
+        self.n, self.full = n, full
+        self.K, self.direct, self.img, self.mirrored = K, direct, img, mirrored
+        self.mirror, self.sign = mirror, sign
+
+    def __matmul__(self, g):
+        if self.full is not None:
+            return self.full @ g
+        out = np.empty(self.n if np.ndim(g) == 1 else (self.n, np.shape(g)[1]))
+        out[self.K] = self.direct @ g
+        gm = (self.sign * g.T).T[self.mirror]
+        out[self.img] = self.mirrored @ gm
+        return out
+
+
+def normal_wash(lat, points, directions, u, *, xscale=1.0, chunk=CHUNK, lazy=None):
     """Matrices ``D_k[i, j] = v_j(points_i) . directions_k[i]`` for each (N_pts, 3) array
-    in ``directions`` (e.g. the normals -> the influence matrix; the chordwise tangents)."""
-    out = [np.empty((len(points), lat.n_panels)) for _ in directions]
-    for rows, vx, vy, vz in blocks(lat, points, u, xscale=xscale, chunk=chunk):
-        for o, d in zip(out, directions, strict=True):
-            dd = d[rows]
-            o[rows] = vx * dd[:, 0:1] + vy * dd[:, 1:2] + vz * dd[:, 2:3]
+    in ``directions`` (e.g. the normals -> the influence matrix; the chordwise tangents).
+    ``lazy[k]`` True returns, instead of matrix k, an object supporting ``D_k @ g``
+    (kept in the half form of the mirror shortcut: no column permutation)."""
+    lazy = [False] * len(directions) if lazy is None else list(lazy)
+    sym = _symmetric(lat, points, u)
+    n_pts = len(points)
+    if sym is None:
+        out = [np.empty((n_pts, lat.n_panels)) for _ in directions]
+        for rows, vals in blocks(lat, points, u, dirs=directions, xscale=xscale,
+                                 chunk=chunk):
+            for o, v in zip(out, vals, strict=True):
+                o[rows] = v
+        return [_LazyDot(n_pts, full=o) if lz else o
+                for o, lz in zip(out, lazy, strict=True)]
+    K, pair, img, sign = sym
+    pts = np.asarray(points)[K]
+    is_pair = ~lat.centre[K]
+    mdirs = [d[img] * _MIRROR for d in directions]
+    nd = len(directions)
+    direct = [np.empty((len(K), lat.n_panels)) for _ in directions]
+    mirrored = [np.empty((len(img), lat.n_panels)) for _ in directions]
+    pos = np.cumsum(is_pair) - 1
+    dirs_k = [d[K] for d in directions]
+    # image directions aligned with the computed rows (zero on centre rows: unused)
+    dirs_m = []
+    for md in mdirs:
+        dm = np.zeros((len(K), 3))
+        dm[is_pair] = md
+        dirs_m.append(dm)
+    for rows, vals in blocks(lat, pts, u, dirs=dirs_k + dirs_m, xscale=xscale, chunk=chunk):
+        sel = is_pair[rows]
+        pr = pos[rows][sel]
+        for k in range(nd):
+            direct[k][rows] = vals[k]
+            mirrored[k][pr] = vals[nd + k][sel]
+    out = []
+    for k in range(nd):
+        if lazy[k]:
+            out.append(_LazyDot(n_pts, K=K, direct=direct[k], img=img, mirrored=mirrored[k],
+                                mirror=lat.mirror, sign=sign))
+            continue
+        full = np.empty((n_pts, lat.n_panels))
+        full[K] = direct[k]
+        direct[k] = None
+        full[img] = np.take(mirrored[k], lat.mirror, axis=1)
+        full[img] *= sign
+        mirrored[k] = None
+        out.append(full)
     return out
 
 
@@ -141,44 +254,116 @@ def induced(lat, points, G, u, *, xscale=1.0, chunk=CHUNK):
     if G.ndim == 1:
         G = G[:, None]
     out = np.empty((3, len(points), G.shape[1]))
-    for rows, vx, vy, vz in blocks(lat, points, u, xscale=xscale, chunk=chunk):
-        out[0, rows] = vx @ G
-        out[1, rows] = vy @ G
-        out[2, rows] = vz @ G
+    sym = _symmetric(lat, points, u)
+    if sym is None:
+        for rows, (vx, vy, vz) in blocks(lat, points, u, xscale=xscale, chunk=chunk):
+            out[0, rows] = vx @ G
+            out[1, rows] = vy @ G
+            out[2, rows] = vz @ G
+        return out
+    K, pair, img, sign = sym
+    k = G.shape[1]
+    GG = np.hstack([G, sign[:, None] * G[lat.mirror]])
+    is_pair = ~lat.centre[K]
+    pos = np.cumsum(is_pair) - 1
+    for rows, (vx, vy, vz) in blocks(lat, np.asarray(points)[K], u, xscale=xscale,
+                                     chunk=chunk):
+        rk = K[rows]
+        sel = is_pair[rows]
+        ri = img[pos[rows][sel]]
+        for c, (v, m) in enumerate(((vx, 1.0), (vy, -1.0), (vz, 1.0))):
+            r = v @ GG
+            out[c, rk] = r[:, :k]
+            out[c, ri] = m * r[sel, k:]
     return out
 
 
-def wake_rotation(lat, points, gamma, u, du, *, xscale=1.0, chunk=CHUNK):
-    """Velocity change (N_pts, 3) at ``points`` when the semi-infinite trailing legs of
-    circulation ``gamma`` turn by ``du`` (perpendicular to the unit ``u``): the exact
-    derivative of the free-stream-aligned wake's influence,
+def wake_rotation(lat, points, gamma, u, dus, *, xscale=1.0, chunk=CHUNK):
+    """Velocity changes at ``points`` (list of (n, 3) arrays) when the semi-infinite
+    trailing legs of circulation ``gamma`` turn by each ``du`` in ``dus`` (perpendicular to
+    the unit ``u``): the exact derivative of the free-stream-aligned wake's influence,
 
         d v = [(du x r) / D + (u x r) |r| (du . r) / D^2] / (4 pi),  D = |r| (|r| - u.r),
 
-    summed over the trailing-edge nodes with their net leg strengths."""
+    summed over the trailing-edge nodes with their net leg strengths.  Returns
+    ``out[i][k]`` (n_i, 3) for point set i and direction k."""
     plan = _Plan(lat, u, xscale)
     s = plan.s
-    uu, dd = np.asarray(u, float) * s, np.asarray(du, float) * s
+    uu = np.asarray(u, float) * s
     nu = np.linalg.norm(uu)
     u1 = uu / nu
-    du1 = dd / nu - u1 * (u1 @ dd) / nu  # derivative of the normalized stretched direction
-    sig = (np.bincount(lat.start_b, weights=gamma, minlength=plan.n_seg)
-           - np.bincount(lat.start_a, weights=gamma, minlength=plan.n_seg))[plan.inf_cols]
-    P = plan.Pinf
-    pts = np.asarray(points, float) * s
-    out = np.empty((len(pts), 3))
+    d1 = []
+    for du in dus:
+        dd = np.asarray(du, float) * s
+        d1.append(dd / nu - u1 * (u1 @ dd) / nu)  # derivative of the normalized direction
+    sig = (np.bincount(lat.start_b, weights=gamma, minlength=plan.L)
+           - np.bincount(lat.start_a, weights=gamma, minlength=plan.L))[plan.starts]
+    keep = sig != 0.0
+    P, sig = plan.Pinf[keep], sig[keep]
+    sizes = [len(p) for p in points]
+    pts = np.concatenate([np.asarray(p, float) for p in points]) * s
+    out = np.empty((len(dus), len(pts), 3))
     m = max(1, chunk // max(1, len(P)))
     for r0 in range(0, len(pts), m):
         rows = slice(r0, min(r0 + m, len(pts)))
-        r = pts[rows, None, :] - P[None, :, :]
-        nr = np.linalg.norm(r, axis=-1)
-        ur = r @ u1
-        D = nr * (nr - ur)
-        ok = D > _EPS * (nr * nr + _EPS)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv = np.where(ok, 1.0 / D, 0.0)
-        dur = r @ du1
-        term = (np.cross(du1, r) * inv[..., None]
-                + np.cross(u1, r) * (nr * dur * inv * inv)[..., None])
-        out[rows] = np.einsum("e,mec->mc", sig, term) / _FOUR_PI
-    return out
+        rx = pts[rows, 0:1] - P[:, 0]
+        ry = pts[rows, 1:2] - P[:, 1]
+        rz = pts[rows, 2:3] - P[:, 2]
+        nr = np.sqrt(rx * rx + ry * ry + rz * rz)
+        D = nr * (nr - (u1[0] * rx + u1[1] * ry + u1[2] * rz))
+        D[D <= _EPS * (nr * nr + _EPS)] = np.inf
+        inv = sig / D
+        cx, cy, cz = u1[1] * rz - u1[2] * ry, u1[2] * rx - u1[0] * rz, u1[0] * ry - u1[1] * rx
+        for k, d in enumerate(d1):
+            w = nr * (d[0] * rx + d[1] * ry + d[2] * rz) * inv / D
+            out[k, rows, 0] = ((d[1] * rz - d[2] * ry) * inv + cx * w).sum(axis=1)
+            out[k, rows, 1] = ((d[2] * rx - d[0] * rz) * inv + cy * w).sum(axis=1)
+            out[k, rows, 2] = ((d[0] * ry - d[1] * rx) * inv + cz * w).sum(axis=1)
+    out /= _FOUR_PI
+    res, r0 = [], 0
+    for n in sizes:
+        res.append([out[k, r0:r0 + n] for k in range(len(dus))])
+        r0 += n
+    return res
+
+
+def induced_at_bound(lat, G, u, *, xscale=1.0, chunk=CHUNK):
+    """Induced velocities (3, N, ncol) at the bound-vortex midpoints for circulation
+    columns ``G``, without their component along each bound vortex (which exerts no
+    Kutta-Joukowski force): two projections per row instead of three components."""
+    G = np.asarray(G, float)
+    if G.ndim == 1:
+        G = G[:, None]
+    l = lat.B - lat.A
+    lh = l / np.linalg.norm(l, axis=1, keepdims=True)
+    e1 = lat.n0
+    e2 = np.cross(lh, e1)
+    pts = lat.M
+    sym = _symmetric(lat, pts, u)
+    k = G.shape[1]
+    p1 = np.empty((len(pts), k))
+    p2 = np.empty((len(pts), k))
+    if sym is None:
+        for rows, (a, b) in blocks(lat, pts, u, dirs=[e1, e2], xscale=xscale, chunk=chunk):
+            p1[rows] = a @ G
+            p2[rows] = b @ G
+    else:
+        K, pair, img, sign = sym
+        is_pair = ~lat.centre[K]
+        pos = np.cumsum(is_pair) - 1
+        dm = []
+        for e in (e1, e2):
+            d = np.zeros((len(K), 3))
+            d[is_pair] = e[img] * _MIRROR
+            dm.append(d)
+        GG = np.hstack([G, sign[:, None] * G[lat.mirror]])
+        for rows, (a, b, am, bm) in blocks(lat, pts[K], u, dirs=[e1[K], e2[K], *dm],
+                                           xscale=xscale, chunk=chunk):
+            rk = K[rows]
+            sel = is_pair[rows]
+            ri = img[pos[rows][sel]]
+            p1[rk] = a @ G
+            p2[rk] = b @ G
+            p1[ri] = (am[sel] @ GG)[:, k:]
+            p2[ri] = (bm[sel] @ GG)[:, k:]
+    return (e1.T[:, :, None] * p1[None]) + (e2.T[:, :, None] * p2[None])

@@ -32,10 +32,13 @@ class Lattice:
     ``incidence`` [rad] at the collocation point, ``camber`` code (0 flat, 1 naca230),
     ``variable`` (follows Eq 3.10), ``control`` dict input -> per-panel gain (signed
     deflection per unit input; 0 off the flaps), ``hinge`` dict input -> hinge x/c.
-    Chordwise legs: ``seg_P``, ``seg_Q`` elementary edge segments between successive
-    quarter-chord points of an edge, ordered per edge node from the trailing edge forward
-    and preceded by a semi-infinite slot (``seg_inf``); ``ia``/``ib``/``ie_a``/``ie_b``
-    index the cumulative sums (see :mod:`vcwing.vlm.influence`).
+    Vortex points: ``seg_P`` lists, edge node by edge node, the trailing-edge point then
+    the quarter-chord points of the panels from the trailing edge forward; the chordwise
+    leg segments join successive points of a group (``seg_Q`` their aft ends), the
+    semi-infinite legs start at the group's first point (``seg_inf``);
+    ``seg_blocks`` (start, edge nodes, chordwise panels) per partition side; ``ia``/``ib``
+    are the columns of a panel's bound-vortex ends, ``start_a``/``start_b`` the groups of
+    its two edges (see :mod:`vcwing.vlm.influence`).
     Strip arrays (M): ``strip_table`` DataFrame-ready dict (surface, side, y, z, chord,
     width, dy ...), ``te_a``/``te_b`` trailing-edge points bounding each strip.
     """
@@ -58,6 +61,7 @@ class Lattice:
     seg_P: np.ndarray
     seg_Q: np.ndarray
     seg_inf: np.ndarray
+    seg_blocks: np.ndarray
     ia: np.ndarray
     ib: np.ndarray
     start_a: np.ndarray
@@ -66,6 +70,8 @@ class Lattice:
     te_b: np.ndarray
     strips: dict
     surface_names: tuple
+    mirror: np.ndarray | None = None
+    centre: np.ndarray | None = None
 
     @property
     def n_panels(self) -> int:
@@ -94,6 +100,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
     ctrl = {k: [] for k in CONTROL_INPUTS}
     hinge = {}
     seg_P, seg_Q, seg_inf = [], [], []
+    seg_blocks = []
     ia, ib, sa, sb = [], [], [], []
     te_a, te_b = [], []
     st = {k: [] for k in ("surface", "side", "partition", "y", "z", "x_qc", "chord", "width",
@@ -129,6 +136,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
                     s_mid_ordered = s_mid
                 # edge segments: per edge node, [inf slot, seg_{nc-1}, ..., seg_0]
                 base = n_seg
+                seg_blocks.append((base, ns + 1, nc))
                 for e in range(ns + 1):
                     seg_inf.append(edge[e, nc])
                     seg_P.append(edge[e, nc])  # the inf slot (semi-infinite leg)
@@ -197,6 +205,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
                 st["variable"] += [bool(p.variable_camber)] * ns
                 n_strip += ns
     cat = {k: np.concatenate(v) for k, v in acc.items()}
+    mirror, centre = _mirror_map(cat["C"], cat["M"])
     strips = {k: (np.concatenate(v) if isinstance(v[0], np.ndarray) else np.array(v))
               for k, v in st.items()}
     return Lattice(
@@ -206,6 +215,24 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
         camber=cat["camber"], variable=cat["variable"].astype(bool),
         control={k: np.concatenate(v) for k, v in ctrl.items()}, hinge=hinge,
         seg_P=np.array(seg_P), seg_Q=np.array(seg_Q), seg_inf=np.array(seg_inf),
+        seg_blocks=np.array(seg_blocks, dtype=int),
         ia=np.concatenate(ia), ib=np.concatenate(ib), start_a=np.concatenate(sa),
         start_b=np.concatenate(sb), te_a=np.concatenate(te_a), te_b=np.concatenate(te_b),
-        strips=strips, surface_names=names)
+        strips=strips, surface_names=names, mirror=mirror, centre=centre)
+
+
+def _mirror_map(C, M):
+    """Index of every panel's mirror image about y = 0 (itself for panels in the plane of
+    symmetry), or (None, None) when the lattice is not mirror symmetric."""
+    from scipy.spatial import cKDTree
+
+    scale = max(1.0, float(np.abs(C).max()))
+    tree = cKDTree(C)
+    d, idx = tree.query(C * np.array([1.0, -1.0, 1.0]))
+    if np.any(d > 1e-9 * scale):
+        return None, None
+    centre = idx == np.arange(len(C))
+    if np.any(np.abs(C[centre, 1]) > 1e-12 * scale) or np.any(
+            np.abs(M[idx] * np.array([1.0, -1.0, 1.0]) - M) > 1e-9 * scale):
+        return None, None
+    return idx, centre

@@ -181,7 +181,8 @@ def _system(aircraft, lat, state, strip_dk, *, tangents, prandtl_glauert, wake=N
             raise ValueError(f"Prandtl-Glauert correction needs Mach < 0.7, got {M:.3f}")
         xscale = 1.0 / math.sqrt(1.0 - M * M)
     dirs = [n, t] if tangents else [n]
-    mats = influence.normal_wash(lat, lat.C, dirs, u, xscale=xscale)
+    mats = influence.normal_wash(lat, lat.C, dirs, u, xscale=xscale,
+                                 lazy=[False, True][:len(dirs)])
     A = mats[0]
     T = mats[1] if tangents else None
     lu = lu_factor(A, overwrite_a=not tangents, check_finite=False)
@@ -316,7 +317,7 @@ def solve(aircraft: Aircraft, state: FlightState, delta_k=None, *,
 def _finish(aircraft, state, lat, sys_, gamma, dk, extra=None):
     """Velocities at the bound midpoints, forces, coefficients (for gamma and extras)."""
     G = gamma[:, None] if extra is None else np.column_stack([gamma, extra])
-    vind = influence.induced(lat, lat.M, G, sys_.u, xscale=sys_.xscale)
+    vind = influence.induced_at_bound(lat, G, sys_.u, xscale=sys_.xscale)
     vtot0 = onset(state, aircraft.cg, lat.M).T[:, :, None] + vind[:, :, :1]
     F = _forces(lat, state.density, gamma[:, None], vtot0)
     co = _coefficients(aircraft, state, F, lat.M)

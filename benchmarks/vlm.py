@@ -1,0 +1,152 @@
+"""Benchmark of the vortex-lattice solver (vcwing.vlm).
+
+Measures, in one run:
+
+1. the Citation V (whole aircraft) at the default lattice and refined wing lattices up
+   to N >= 4000 panels: build + solve time, full derivative-set time (9 inputs, one LU)
+   and their ratio (target <= 1.3);
+2. the same wing alone, side by side with AeroSandbox's ``VortexLatticeMethod`` on an
+   identical lattice (same partitions, panel counts, linear spacing, wake along the
+   free stream): solve-time ratio (target >= 6x at N ~ 4000) and CL of both;
+3. optionally (``--big``) the N = 8000 derivative set with its peak resident memory
+   (target: fits in 4 GB thanks to the chunked influence assembly).
+
+AeroSandbox is installed for this benchmark only (``pip install aerosandbox``); it is
+not a dependency of vcwing.  BLAS is pinned to one thread for both codes
+(``OPENBLAS_NUM_THREADS=1``): the benchmark machine is shared and two-core, and
+multi-threaded OpenBLAS is slower there.
+
+Usage: ``python benchmarks/vlm.py [--quick] [--big]``.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import math  # noqa: E402
+import resource  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from dataclasses import replace  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+
+import vcwing  # noqa: E402
+from vcwing import vlm  # noqa: E402
+from vcwing.geometry import Aircraft  # noqa: E402
+
+STATE = vlm.FlightState(alpha=math.radians(10.39), V=58.0, h=1000.0,
+                        delta_e=math.radians(-10.48))
+WING_STATE = STATE.with_(delta_e=0.0)
+
+
+def best(f, repeat):
+    t = []
+    out = None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = f()
+        t.append(time.perf_counter() - t0)
+    return min(t), out
+
+
+def citation_rows(factors, repeat):
+    print("Citation V (whole aircraft), wing lattice refined; times in s")
+    print(f"{'N':>6} {'solve':>8} {'derivs':>8} {'ratio':>6}  CL      Cm")
+    for sf, cf in factors:
+        ac = vcwing.citation_v(span_factor=sf, chord_factor=cf)
+
+        def one(ac=ac):
+            return vlm.solve(ac, STATE)
+
+        def full(ac=ac):
+            return vlm.derivatives(ac, STATE)
+
+        ts, s = best(one, repeat)
+        td, _ = best(full, repeat)
+        n = s.lattice.n_panels
+        print(f"{n:6d} {ts:8.3f} {td:8.3f} {td / ts:6.2f}  {s.CL:.4f}  {s.Cm:.4f}")
+
+
+def uniform_wing(k: int, m: int) -> Aircraft:
+    """The Citation V wing alone (flat, untwisted mean line kept as incidence), every
+    partition with k spanwise and m chordwise linearly spaced panels."""
+    ac = vcwing.citation_v(fuselage=False, engine=False, tails=False, camber=False)
+    w = ac.surface("wing")
+    parts = tuple(replace(p, n_span=k, n_chord=m, controls=()) for p in w.partitions)
+    return replace(ac, surfaces=(replace(w, partitions=parts),), variable_camber=None)
+
+
+def asb_wing(ac: Aircraft):
+    import aerosandbox as asb
+
+    w = ac.surface("wing")
+    st = w.stations()
+    inc = [w.partitions[0].incidence[0]] + [p.incidence[1] for p in w.partitions]
+    xsecs = [asb.WingXSec(xyz_le=list(map(float, st["le"][i])), chord=float(st["chord"][i]),
+                          twist=math.degrees(inc[i]), airfoil=asb.Airfoil("naca0012"))
+             for i in range(len(st["chord"]))]
+    wing = asb.Wing(name="wing", symmetric=True, xsecs=xsecs)
+    return asb.Airplane(wings=[wing], xyz_ref=list(ac.cg), s_ref=ac.S, c_ref=ac.c,
+                        b_ref=ac.b)
+
+
+def versus_aerosandbox(sizes, repeat):
+    try:
+        import aerosandbox as asb
+    except ImportError:
+        print("AeroSandbox not installed: skipping the comparison (pip install aerosandbox)")
+        return
+    print("\nCitation V wing alone, identical lattices: vcwing.vlm vs AeroSandbox "
+          f"{asb.__version__} VortexLatticeMethod (s)")
+    print(f"{'N':>6} {'vcwing':>8} {'ASB':>8} {'speedup':>8} {'derivs':>8}  CL ours  CL ASB")
+    for k, m in sizes:
+        ac = uniform_wing(k, m)
+        ts, s = best(lambda ac=ac: vlm.solve(ac, WING_STATE), repeat)
+        td, _ = best(lambda ac=ac: vlm.derivatives(ac, WING_STATE), repeat)
+        plane = asb_wing(ac)
+        op = asb.OperatingPoint(velocity=STATE.V, alpha=math.degrees(STATE.alpha))
+
+        def run_asb(plane=plane, op=op, k=k, m=m):
+            return asb.VortexLatticeMethod(
+                airplane=plane, op_point=op, spanwise_resolution=k, chordwise_resolution=m,
+                spanwise_spacing_function=np.linspace, chordwise_spacing_function=np.linspace,
+                align_trailing_vortices_with_wind=True).run()
+
+        ta, ra = best(run_asb, 1)
+        print(f"{s.lattice.n_panels:6d} {ts:8.3f} {ta:8.3f} {ta / ts:8.1f} {td:8.3f}  "
+              f"{s.CL:.4f}   {float(ra['CL']):.4f}")
+
+
+def big(repeat):
+    ac = uniform_wing(40, 20)
+    td, d = best(lambda: vlm.derivatives(ac, WING_STATE), repeat)
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB -> GB
+    n = d.attrs["solution"].lattice.n_panels
+    print(f"\nN = {n}: derivative set {td:.2f} s, peak resident memory {rss:.2f} GB "
+          "(target < 4 GB)")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="small sizes only")
+    ap.add_argument("--big", action="store_true", help="also N = 8000 (memory check)")
+    a = ap.parse_args(argv)
+    repeat = 1 if a.quick else 2
+    factors = [(1, 1), (2, 1), (2, 2)] if a.quick else [(1, 1), (2, 1), (4, 2), (6, 2.5)]
+    citation_rows(factors, repeat)
+    sizes = [(4, 10), (10, 10)] if a.quick else [(4, 10), (10, 10), (20, 20)]
+    versus_aerosandbox(sizes, repeat)
+    if a.big:
+        big(1)
+
+
+if __name__ == "__main__":
+    main()
