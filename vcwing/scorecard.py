@@ -680,9 +680,11 @@ def rows_roll():
         consistent="holds if the relative jump is below half the aileron's", where=where))
     ca = roll.aileron_hinge(s["dissertation"]["base"].aircraft)
     da6 = math.degrees(cb.flap_deflection_for_max_camber(cb.MAX_CAMBER_LIMIT, ca))
-    grid = np.radians(np.linspace(0.0, 30.0, 3001))
-    z_dc = cb.max_camber(0.0, flap_hinge=ca, flap_delta=grid, reference="deflected_chord")
-    da6_c = math.degrees(float(np.interp(cb.MAX_CAMBER_LIMIT, z_dc.value, grid)))
+    from scipy.optimize import brentq
+
+    da6_c = math.degrees(brentq(lambda d: float(cb.max_camber(
+        0.0, flap_hinge=ca, flap_delta=d, reference="deflected_chord").value)
+        - cb.MAX_CAMBER_LIMIT, 0.0, math.radians(45.0), xtol=1e-8))
     rows.append(_num(
         "roll.delta_a_at_limit", sec, "aileron deflection for 6 %c maximum camber",
         "Sec. 5.2, 6.3", "deg", "Q|delta_a_at_limit_deg", da6, da6_c, 0.5,
