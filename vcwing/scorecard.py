@@ -861,24 +861,26 @@ def _boundaries():
 
 
 def _boundary_text(sb):
-    parts = []
-    if sb.unstable_at_min:
-        parts.append(f"unstable already at {sb.V_range[0]:g} m/s")
-    if sb.flutter_speed is not None:
-        parts.append(f"flutter at {sb.flutter_speed:.1f} m/s ({sb.flutter_frequency:.1f} Hz)")
-    if sb.divergence_speed is not None:
-        parts.append(f"divergence at {sb.divergence_speed:.1f} m/s")
-    return "; ".join(parts) or f"no boundary below {sb.V_range[1]:g} m/s"
+    """The stability changes of a boundary search, in words, lowest speed first."""
+    parts = [f"{'unstable' if sb.unstable_at_min else 'stable'} at {sb.V_range[0]:g} m/s"]
+    for v, what, kind, f in sb.crossings:
+        if what == "recovery":
+            parts.append(f"{'divergence' if kind == 'real' else 'oscillation'} stabilizes at "
+                         f"{v:.1f} m/s")
+        elif kind == "real":
+            parts.append(f"divergence from {v:.1f} m/s")
+        else:
+            parts.append(f"flutter from {v:.1f} m/s ({f:.1f} Hz)")
+    if not sb.crossings:
+        parts.append(f"no change up to {sb.V_range[1]:g} m/s")
+    return "; ".join(parts)
 
 
-def _stable_at(sb, V):
-    """Whether V lies in a stable band of the boundary search (from its crossings)."""
-    stable = not sb.unstable_at_min
-    for v, what, _kind, _f in sb.crossings:
-        if v > V:
-            break
-        stable = what == "recovery"
-    return stable
+def _stable_at(model, V):
+    """Asymptotic stability of an aeroelastic model at speed V [m/s], h = 1000 m."""
+    from vcwing import aeroelastic as ae
+
+    return ae.is_stable(ae.state_space(V, 1000.0, damping=True, **_ae_models()[model]))
 
 
 RECOMMENDATIONS = (
@@ -926,7 +928,7 @@ def rows_future_work():
             where=W_WING))
     sb = _boundaries()
     V_app = float(_t41()["V"])
-    ok = {k: _stable_at(b, V_app) for k, b in sb.items()}
+    ok = {k: _stable_at(k, V_app) for k in sb}
     rows.append(_claim(
         "future.boundary", sec, "no aeroelastic instability at the approach speed "
         "(quasi-steady model)", "Sec. 3.3, 6.1; speed sweep asked for in Sec. 6.5",
