@@ -152,6 +152,8 @@ def _num(key, section, item, source, unit, ref, dis, con, tol, *, cause="", cons
             status = "differs, cause open" if open_cause else "differs, cause explained"
     if status != "reproduced" and not cause:
         raise ValueError(f"scorecard row {key!r} ({status}) needs a cause")
+    if status == "reproduced":
+        cause = ""  # a cause is only given for a difference
     agrees = None if math.isnan(con) else bool(abs(con - pub) <= tol)
     if agrees is None and not consistent:
         raise ValueError(f"scorecard row {key!r}: no consistent value and no note why")
@@ -168,6 +170,8 @@ def _claim(key, section, item, source, claim, dis, con, dis_holds, con_holds, *,
         status = "reproduced" if dis_holds else "differs, cause explained"
     if status != "reproduced" and not cause:
         raise ValueError(f"scorecard row {key!r} ({status}) needs a cause")
+    if status == "reproduced":
+        cause = ""
     return Row(key, section, item, source, "", claim, dis, con, np.nan, np.nan, status,
                cause, consistent, None if con_holds is None else bool(con_holds), where, ref)
 
@@ -368,9 +372,8 @@ _T42 = {"CL_alpha": ("CL", "alpha"), "CL_de": ("CL", "delta_e"), "Cm_alpha": ("C
 _T43 = {"CY_beta": ("CY", "beta"), "CY_dr": ("CY", "delta_r"), "Cl_beta": ("Cl", "beta"),
         "Cl_da": ("Cl", "delta_a"), "Cl_dr": ("Cl", "delta_r"), "Cn_beta": ("Cn", "beta"),
         "Cn_da": ("Cn", "delta_a"), "Cn_dr": ("Cn", "delta_r")}
-_VLM_CAUSE = ("our lattice of the Citation V (data/citation_v.csv: assumed sweep, twist and "
-              "tail/fuselage panelling; Tornado-style wake rotation included) is not the "
-              "dissertation's Tornado model")
+_VLM_CAUSE = ("our lattice of the Citation V (assumed sweep, twist, tail and fuselage "
+              "panelling of data/citation_v.csv) is not the dissertation's Tornado model")
 
 
 def _aero_value(model, name):
@@ -946,26 +949,30 @@ def rows_future_work():
         consistent=f"boundaries far above V_MO = {ae.vmo_tas(1000.0):.0f} m/s TAS (assumed)",
         where=W_FLUTTER))
     # better camber distribution: the aileron-span plateau of Sec. 5.2.2 / 6.5
-    ac, st = _model_state("consistent")
-    s = _roll_solves("consistent")
-    b0, _bf, semi = cd.actuation_stations(ac)
-    _h, (ya0, ya1) = roll.aileron(ac)
-    law = cd.aileron_span_law(ya0, ya1, semi, b0=b0)
-    r65 = roll.solve_control(ac, replace(st, delta_a=0.0, delta_c=0.0), "camber", s["dc"],
-                             law=law)
-    gain = {"linear": s["c", 1].Cl - s["base"].Cl, "plateau": r65.Cl - s["base"].Cl,
-            "aileron": s["a", 1].Cl - s["base"].Cl}
-    closes = _pct((gain["plateau"] - gain["linear"]) / (gain["aileron"] - gain["linear"]))
-    better = gain["plateau"] / gain["linear"] - 1
+    gain, txt = {}, {}
+    for m in ("dissertation", "consistent"):
+        ac, st = _model_state(m)
+        s = _roll_solves(m)
+        b0, _bf, semi = cd.actuation_stations(ac)
+        _h, (ya0, ya1) = roll.aileron(ac)
+        law = cd.aileron_span_law(ya0, ya1, semi, b0=b0)
+        r65 = roll.solve_control(ac, replace(st, delta_a=0.0, delta_c=0.0), "camber",
+                                 s["dc"], law=law)
+        g = {"linear": s["c", 1].Cl - s["base"].Cl, "plateau": r65.Cl - s["base"].Cl,
+             "aileron": s["a", 1].Cl - s["base"].Cl}
+        gain[m] = g["plateau"] / g["linear"] - 1
+        txt[m] = (f"Cl of the linear law {100 * g['linear'] / g['aileron']:.0f} %, of an "
+                  f"aileron-span plateau {100 * g['plateau'] / g['aileron']:.0f} % of the "
+                  "aileron's")
     rows.append(_claim(
-        "future.plateau", sec, "the linear spanwise camber law is what makes variable camber "
-        "less effective", "Sec. 6.3, 6.4, 6.5", "the linear variation plays an important role",
-        f"linear law: {100 * gain['linear'] / gain['aileron']:.0f} % of the aileron's Cl",
-        f"aileron-span plateau: {100 * gain['plateau'] / gain['aileron']:.0f} % of the "
-        f"aileron's Cl (closes {closes:.0f} % of the gap)", None, better > VLM_RTOL,
-        cause="stated, not computed, in the dissertation",
-        consistent="holds if a plateau over the aileron span at the same limit gains more "
-                   "rolling moment than the 5 % lattice error", where=W_ROLL))
+        "future.plateau", sec, "the linear spanwise camber law limits the camber "
+        f"effectiveness (another law at the same limit gains more than the {100 * VLM_RTOL:g} % "
+        "lattice error)",
+        "Sec. 6.3, 6.4, 6.5", "the linear variation plays an important role",
+        txt["dissertation"], txt["consistent"], gain["dissertation"] > VLM_RTOL,
+        gain["consistent"] > VLM_RTOL, cause="the plateau law gains less than the lattice "
+        "error", consistent="plateau over the aileron span with cosine blends (Sec. 5.2.5)",
+        where=W_ROLL))
     # refined lattice: 66 spanwise panels per wing (Sec. 4.1.2)
     lim = published_value("Q|discretization_error")
     ch, txt = {}, {}
@@ -982,8 +989,8 @@ def rows_future_work():
         f"derivatives at 66 panels within the {lim:g} % discretization error)",
         "Sec. 4.1.2, 6.2", "21 x 10 panels sufficiently accurate", txt["dissertation"],
         txt["consistent"], ok["dissertation"], ok["consistent"],
-        cause="Cm_alpha (the tail's lever arm on the wing wake) changes by more than 5 % "
-              "when the wing is refined",
+        cause="the pitching moment (the tail sits in the wing's wake) is not converged at "
+              "21 spanwise panels",
         consistent="our lattice with 66 instead of 21 spanwise panels per wing",
         where=W_VLM))
     return rows
