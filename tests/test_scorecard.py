@@ -63,6 +63,8 @@ def test_every_table_row_is_covered(card):
         for d, v in zip(t["derivative"], t["tornado"], strict=True):
             col = "tornado" if np.isfinite(v) else "published"
             assert f"T{tid}|{d}|{col}" in refs
+            if np.isfinite(v):
+                assert f"T{tid}|{d}|error" in refs
     for tid in ("4.1", "4.4", "5.4"):
         for p in data.table(tid)["parameter"]:
             assert f"T{tid}|{p}|value" in refs, (tid, p)

@@ -41,7 +41,9 @@ Status (:data:`STATUSES`)
 Tolerances: half a unit of the last printed digit where the number is a rounded result of
 a formula (Table 5.2, delta_k limits); 0.5 % for the structural matrices (Table 5.1);
 5 % of the value for vortex-lattice results (Sec. 4.1.2: the discretization error "tends to
-a constant value of 5 %"); 5 % for frequencies read from the log axes of Figures 5.9-5.12.
+a constant value of 5 %") and 5 percentage points for the errors of a lattice result
+against the published data (Table 4.2, 4.3 error column); 5 % for frequencies read from the
+log axes of Figures 5.9-5.12.
 
 Groups (:data:`GROUPS`): each is an independent function returning its rows, so that each
 can be run and tested alone; a failing builder raises (it is a bug, not a result).
@@ -70,6 +72,7 @@ COLUMNS = ("key", "section", "item", "source", "unit", "published", "ours_disser
            "consistent_agrees", "where", "data_ref")
 
 VLM_RTOL = 0.05     # Sec. 4.1.2: discretization error of the lattice, 5 %
+ERROR_TOL = 5.0     # the same 5 %, in percentage points, for errors against published data
 STRUCT_RTOL = 0.005
 BODE_RTOL = 0.05
 
@@ -400,11 +403,22 @@ def rows_aerodynamics():
         for n in names:
             unit = str(t.loc[n, "unit"])
             dis, con = _aero_value("dissertation", n), _aero_value("consistent", n)
+            cause = _VLM_CAUSE
+            if np.sign(dis) != np.sign(float(t.loc[n, "tornado"])):
+                cause = ("opposite sign to Tornado's: " + _VLM_CAUSE + "; to be settled in "
+                         "Sec. 4.1 (fin and fuselage side-plate contributions)")
             rows.append(_num(
                 f"aero.{n}", sec, f"{n} (dissertation's Tornado model)", f"Table {tid}",
                 unit, f"T{tid}|{n}|tornado", dis, con, 0.0, rtol=VLM_RTOL,
-                cause=_VLM_CAUSE, open_cause=True,
+                cause=cause, open_cause=True,
                 consistent=f"{con:.4g} at our own trim", where=where))
+            pub = float(t.loc[n, "published"])
+            e_d, e_c = _pct(dis / pub - 1), _pct(con / pub - 1)
+            rows.append(_num(
+                f"aero.{n}_error", sec, f"{n}: model error against the published "
+                "(manufacturer) data", f"Table {tid}", "%", f"T{tid}|{n}|error", e_d, e_c,
+                ERROR_TOL, cause=_VLM_CAUSE, open_cause=True,
+                consistent=f"{e_c:+.1f} % at our own trim", where=where))
     rows.append(_num(
         "aero.CD0", sec, "CD0 (manufacturer; no Tornado value)", "Table 4.2", "-",
         "T4.2|CD0|published", None, None, 0.0,
@@ -425,8 +439,8 @@ def rows_aerodynamics():
         sign = -1.0 if qid.endswith("underprediction") else 1.0
         dis, con = sign * err("dissertation", name, ref), sign * err("consistent", name, ref)
         rows.append(_num(
-            f"aero.{qid}", sec, f"{what} against the published (manufacturer) data",
-            "Sec. 4.1.3, 5.2, 6.2", "%", f"Q|{qid}", dis, con, 0.0, rtol=VLM_RTOL,
+            f"aero.quoted_{qid}", sec, f"{what} against the published (manufacturer) data",
+            "Sec. 4.1.3, 5.2, 6.2", "%", f"Q|{qid}", dis, con, ERROR_TOL,
             cause=_VLM_CAUSE, open_cause=True, consistent=f"{con:+.1f} %", where=where))
     dis = abs(err("dissertation", "CL_alpha", t42))
     con = abs(err("consistent", "CL_alpha", t42))
