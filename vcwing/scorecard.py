@@ -362,6 +362,13 @@ def rows_trim():
         _num("trim.delta_e_published", sec, "trim delta_e, Eq 4.1 with the published column",
              "Sec. 4.1.3, 6.2", "deg", "Q|trim_delta_e_published_deg", de_p, de_p, 0.05,
              consistent="same inputs (manufacturer data)", where=where),
+        _num("trim.cg_mac", sec, "centre of gravity behind the MAC leading edge",
+             "Appendix D (Table D.1)", "%c", "Q|cg_mac_fraction",
+             _pct((_aircraft("standard").cg[0] - data.parameter("C.1", "x_mac_w"))
+                  / data.parameter("C.1", "c_w")),
+             _pct((_aircraft("standard").cg[0] - data.parameter("C.1", "x_mac_w"))
+                  / data.parameter("C.1", "c_w")), 0.05,
+             consistent="same geometry (data/citation_v.csv, Table C.1)", where=W_TRIM),
         _num("trim.rho", sec, "air density at 1000 m", "Sec. 4.1", "kg/m^3", "Q|rho_1000m",
              isa(float(t["h"])).density, isa(float(t["h"])).density, 0.0005,
              consistent="1976 ISA", where=where),
@@ -538,6 +545,15 @@ def rows_structure():
         "reference first mode", "Sec. 4.2.4", "%", "Q|beam_torsion_freq_error", e108_d,
         e108_c, 0.05, consistent=f"{e108_c:+.2f} % with the cantilever series 2n-1 and a "
         "section inertia", where=W_STRUCT))
+    from scipy.optimize import brentq
+
+    for n in range(1, 5):  # roots of the clamped-free frequency equation cos x cosh x = -1
+        root = brentq(lambda x: np.cos(x) * np.cosh(x) + 1.0, (n - 1) * np.pi,
+                      n * np.pi, xtol=1e-14)
+        rows.append(_num(
+            f"struct.beta{n}_s", sec42, f"beta_{n} s of the cantilever (root {n} of "
+            "cos x cosh x = -1)", "Sec. 3.3, 4.2.1 (Eq 3.13)", "-", f"Q|beta{n}_s", root, root,
+            5e-7, consistent="same frequency equation", where=W_STRUCT))
     lo, hi = (data.quoted(k).value for k in ("freq_range_lo", "freq_range_hi"))
 
     def n_in(f):
