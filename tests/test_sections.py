@@ -73,3 +73,16 @@ def test_bad_input_raises():
         sections.strip_static_moment([1.0, 2.0], [1.0], [1.0, 1.0])
     with pytest.raises(ValueError, match="thickness"):
         sections.naca4_thickness(0.5, thickness=1.5)
+
+
+def test_elastic_axis_fraction_and_planform_chords():
+    # Appendix B's tables put the EA near half chord (Sec. 3.3.4), both mechanisms
+    for mech in ("coarse", "fine"):
+        assert 0.4 < sections.elastic_axis_fraction(mech) < 0.6
+    with pytest.raises(ValueError, match="mechanism"):
+        sections.elastic_axis_fraction("exact")
+    pc = sections.planform_chords()
+    # the planform tapers: chord decreases outboard; Table B.1's implied chords are ~3 % short
+    assert np.all(np.diff(pc["chord"]) < 0)
+    ratio = sections.table_b1_ratios(pc["chord"])["chord_ratio"]
+    assert 0.95 < ratio.mean() < 0.99

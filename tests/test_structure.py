@@ -157,3 +157,16 @@ def test_bad_input_raises():
         structure.wing_matrices("dissertation", inertia="smeared")
     with pytest.raises(ValueError, match="preset"):
         structure.wing_matrices("published")
+
+
+def test_physical_wing_static_moment():
+    s_i = structure.physical_wing_static_moment()
+    strips = structure.wing_strips()
+    assert s_i.shape == strips.y.shape and np.all(s_i > 0)   # c.g. ahead of the EA
+    # |S_i| <= m_i c_i: the c.g. and the EA are both inside the chord
+    from vcwing import sections
+
+    assert np.all(s_i < strips.m * sections.planform_chords()["chord"].to_numpy())
+    # S about an EA through the centroid vanishes
+    xcg = sections.section_properties(1.0, n_trapezoids=400, spacing="cosine")["x_centroid"]
+    np.testing.assert_allclose(structure.physical_wing_static_moment(xcg), 0, atol=1e-9)

@@ -28,13 +28,15 @@ Sec. 3.3.4).
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import pandas as pd
 
 __all__ = [
     "naca4_thickness", "profile", "section_properties", "strip_properties",
     "unit_area", "implied_chords", "strip_static_moment", "METHODS", "table_b1_ratios",
-    "fit_eq_b1",
+    "fit_eq_b1", "elastic_axis_fraction", "planform_chords",
 ]
 
 METHODS = ("dissertation", "polygon")
@@ -251,3 +253,38 @@ def fit_eq_b1(A_c2, J_c4, Q_c3, *, n_trapezoids=(10, 20, 25, 50, 100),
     cols = ["n_trapezoids", "spacing", "ea_fraction", "ea_height", "chord_factor", "A_ratio",
             "J_ratio", "Q_ratio", "rms"]
     return pd.DataFrame(rows, columns=cols).nsmallest(best, "rms").reset_index(drop=True)
+
+
+@lru_cache(maxsize=4)
+def elastic_axis_fraction(mechanism="coarse") -> float:
+    """Chordwise position d/c of the elastic axis that Appendix B's tables imply.
+
+    Fitted with :func:`fit_eq_b1` to the median per-chord constants J/c^4 and
+    Sea/(m b c^3) of Table B.1 (:func:`table_b1_ratios`), chord factor fitted to the area:
+    ``mechanism="coarse"`` -- best of the coarse Eq B.1 grids (10-100 trapezoids,
+    mechanism (a) of Sec. 3.3.4, the better fit; the value used for the typical section of
+    Figure 3.9 and for :func:`vcwing.structure.physical_wing_static_moment`); ``"fine"`` --
+    exact profile, 400 cosine-spaced trapezoids (mechanism (b)).  Returns a fraction of
+    chord, aft of the leading edge.
+    """
+    if mechanism not in ("fine", "coarse"):
+        raise ValueError(f"mechanism must be 'fine' or 'coarse', got {mechanism!r}")
+    r = table_b1_ratios()
+    kw = dict(n_trapezoids=(400,), spacings=("cosine",)) if mechanism == "fine" else {}
+    fit = fit_eq_b1(unit_area(n_trapezoids=400, spacing="cosine"), r["J_c4"].median(),
+                    r["Sea_mbc3"].median(), fit_chord=True, best=1, **kw)
+    return float(fit["ea_fraction"].iloc[0])
+
+
+def planform_chords(y=None) -> pd.DataFrame:
+    """Chord [m] and wing-frame x of the leading edge [m] of the Citation V planform
+    (``vcwing.citation_v()``, the geometry of the vortex lattice) at spanwise stations
+    ``y`` [m] (default: the Table B.1 strip centroids), linearly interpolated between the
+    partition ends.  Columns y, chord, x_le."""
+    from vcwing import citation_v, data
+
+    yy = data.table("B.1")["y"].to_numpy() if y is None else np.asarray(y, dtype=float)
+    wing = next(srf for srf in citation_v().surfaces if srf.name == "wing")
+    st = wing.stations()
+    return pd.DataFrame({"y": yy, "chord": np.interp(yy, st["le"][:, 1], st["chord"]),
+                         "x_le": np.interp(yy, st["le"][:, 1], st["le"][:, 0])})

@@ -35,10 +35,19 @@ converged), ``inertia="lumped"`` (M = sum m_i W(y_i)^2 etc.: strip masses and in
 are lumped at the strip centroids) and ``torsion_strain="twist_rate"`` (St Venant torsion:
 strain energy 1/2 integral GJ (theta')^2 dy, so k_theta = integral GJ (H')^2 dy).
 
-Static moment: both presets use Table B.1's Sea as printed (non-negative; printed in m^3,
-by Eq B.7 an absolute first moment of area times m_i b_i, i.e. kg m^4), which moves the
-natural frequencies by < 0.1 %.  :func:`physical_static_moment` gives a consistent
-S_i = m_i (d_i - x_cg,i) [kg m] for ``static_moment=``.
+Static moment: *both* presets use Table B.1's Sea as printed (non-negative; printed in
+m^3, by Eq B.7 an absolute first moment of area times m_i b_i, i.e. kg m^4).  The
+dissertation preset needs it to reproduce Table 5.1's S = 1.700; the consistent preset
+keeps it on purpose, so that it differs from the dissertation only in the three options
+above and so that ``vcwing.aeroelastic`` (variant ``"consistent"``, which calls
+``wing_matrices("consistent")``) is not changed behind its owner's back.  For the
+structural frequencies the choice matters little (S = 0 moves them by 0.4 % in the
+dissertation preset, 0.2 % in the consistent one; the physical S by 2 % in torsion,
+notebook Sec. 3.3.3 and 5.1.2); for the aeroelastic coupling it does (sign and size of S).
+The physically consistent static moment is opt-in:
+``wing_matrices("consistent", static_moment=physical_wing_static_moment())`` with
+S_i = m_i (d_i - x_cg,i) [kg m] (:func:`physical_static_moment`), positive (centre of
+gravity ahead of the EA) and, lumped, 12.9 kg m against the printed value's 3.80.
 """
 
 from __future__ import annotations
@@ -51,7 +60,7 @@ __all__ = [
     "BETA_S", "WingStrips", "GeneralizedMatrices", "bending_mode", "torsion_mode",
     "exhaustion_sum", "integrate", "generalized_matrices", "wing_strips", "uniform_strips",
     "wing_matrices", "beam_matrices", "strip_edges", "PRESETS", "option_study",
-    "physical_static_moment",
+    "physical_static_moment", "physical_wing_static_moment",
 ]
 
 BETA_S = 1.875104
@@ -437,6 +446,19 @@ def physical_static_moment(strips: WingStrips, chords, ea_fraction):
     return strips.m * (ea_fraction * c - x_cg)
 
 
+def physical_wing_static_moment(ea_fraction=None):
+    """:func:`physical_static_moment` of the Citation V half wing [kg m per strip]: strip
+    masses of Table B.2, planform chords of ``vcwing.citation_v()`` at the Table B.1
+    centroids (:func:`vcwing.sections.planform_chords`) and the EA where Appendix B puts
+    it (``ea_fraction`` default :func:`vcwing.sections.elastic_axis_fraction`, 0.485 c).
+    Pass it as ``wing_matrices(..., static_moment=physical_wing_static_moment())``."""
+    from vcwing import sections
+
+    ea = sections.elastic_axis_fraction() if ea_fraction is None else float(ea_fraction)
+    return physical_static_moment(wing_strips(), sections.planform_chords()["chord"]
+                                  .to_numpy(), ea)
+
+
 def _preset(preset, kind, overrides):
     _choice("preset", preset, tuple(PRESETS))
     opts = dict(PRESETS[preset])
@@ -452,7 +474,9 @@ def wing_matrices(preset="dissertation", **overrides) -> GeneralizedMatrices:
     ``"dissertation"``: exhaustion with n = 4, distributed strip values, (H'')^2 --
     reproduces Table 5.1 (M 28.58, I 19.01, S 1.700, k_w 7.693e4, k_theta 1.742e4) to
     < 0.4 % and the coupled frequencies 8.291 / 4.811 Hz (Sec. 6.3).  ``"consistent"``:
-    converged quadrature, lumped strips, (H')^2.  Keyword ``overrides`` replace single
+    converged quadrature, lumped strips, (H')^2.  Both presets take S from Table B.1's Sea
+    as printed (kg m^4 by Eq B.7; see the module docstring); the physical static moment is
+    ``static_moment=physical_wing_static_moment()``.  Keyword ``overrides`` replace single
     options of :func:`generalized_matrices`.
     """
     return generalized_matrices(wing_strips(), **_preset(preset, "wing", overrides))
