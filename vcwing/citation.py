@@ -11,8 +11,10 @@ C.1-C.3, D.1, Sec. 4.1) or is marked as an assumption with its reason:
   printed), NACA 230 mean line with the variable-camber law of Eq 3.10, 0.32 c ailerons on
   the 4th partition;
 * horizontal tail with a 0.295 c elevator, vertical tail (quarter-chord sweep 41.8 deg)
-  with a 0.351 c rudder, horizontal and vertical fuselage plates (Tornado's fuselage
-  model, Sec. 3.2.1) and an engine/pylon plate; their panel counts partly assumed.
+  with a 0.351 c rudder (split at the tail's root height so the two lattices meet on a
+  panel line), an engine/pylon plate, and optionally the horizontal and vertical
+  fuselage plates of Tornado's fuselage model (Sec. 3.2.1; off by default, see
+  :func:`citation_v`); panel counts of the tails and plates partly assumed.
 
 Reference quantities S = 34.002 m^2, c = 2.032 m, b = 17.02 m (Table C.1); moments about
 the CG (-0.347, 0, 0.258) m (Table D.1).  Wing frame (x aft, y right, z up).
@@ -78,8 +80,29 @@ def _limits(P, item):
     return (P(item, "min"), P(item, "max"))
 
 
+def _fin_partitions(P, rudder):
+    """The fin as two partitions split at the height of the horizontal tail's root chord
+    (Figure A.1: the tail is mounted on the fin), so that a spanwise panel edge of the fin
+    coincides with the tail's root vortex lines instead of a collocation point lying
+    millimetres from them (a near-singular, unphysical interaction).  Same trapezoid:
+    linear chord, one quarter-chord sweep; the panel count is shared in proportion."""
+    span = P("vtail", "span")
+    taper = P("vtail", "taper")
+    n = P.count("vtail", "n_span")
+    z_split = P("htail", "apex_z") - P("vtail", "apex_z")
+    common = dict(sweep=P("vtail", "sweep_qc"), sweep_chord=0.25, dihedral=math.pi / 2,
+                  n_chord=P.count("vtail", "n_chord"), controls=(rudder,))
+    if not 0.0 < z_split < span:
+        return (Partition(span=span, taper=taper, n_span=n, **common),)
+    eta = z_split / span
+    n1 = int(np.clip(round(n * eta), 1, n - 1))
+    c1 = 1.0 + (taper - 1.0) * eta  # chord at the split / root chord
+    return (Partition(span=z_split, taper=c1, n_span=n1, **common),
+            Partition(span=span - z_split, taper=taper / c1, n_span=n - n1, **common))
+
+
 def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0,
-               fuselage: bool = True, engine: bool = True, tails: bool = True,
+               fuselage: bool | str = False, engine: bool = True, tails: bool = True,
                camber: bool = True, camber_form: str = "standard") -> Aircraft:
     """The Citation V lattice of Appendix A.
 
@@ -88,8 +111,16 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     path : geometry file (default ``data/citation_v.csv``).
     span_factor, chord_factor : multiply the wing's spanwise / chordwise panel counts
         (discretization studies, Figure 4.2); the other surfaces keep theirs.
-    fuselage, engine, tails : include the fuselage plates, the engine/pylon plate and the
-        tails (Sec. 3.2.1 includes all; switch off for component build-ups).
+    fuselage : Tornado's flat-plate fuselage (Sec. 3.2.1): ``"both"`` (or True) the
+        horizontal and vertical plates, ``"horizontal"``, ``"vertical"``, or False (the
+        default).  The plates' dimensions come from poorly recoverable labels (confidence
+        L in the geometry file) and, with them, the lattice shows artefacts that a body
+        does not have: above alpha = 9 deg the wing's free-stream wake passes through the
+        horizontal plate, and the vertical plate's wake sheet runs into the fin, shielding
+        it in sideslip.  The default therefore leaves them out (the wing's carry-through
+        partition stays); Sec. 4.1 of the book shows their effect.
+    engine, tails : include the engine/pylon plate and the tails (Sec. 3.2.1 includes
+        both; switch off for component build-ups).
     camber : NACA 230 mean line on the wing (False: flat plate wing).
     camber_form : "standard" (Abbott & von Doenhoff) or "printed" (Eq 3.4 as printed);
         see :mod:`vcwing.camber`.
@@ -137,13 +168,14 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
         # trailing edge right: gain -1.
         rudder = ControlSurface("rudder", "delta_r", P("rudder", "chord_fraction"),
                                 gain=-1.0, limits=_limits(P, "rudder"))
-        surfaces.append(Surface("vtail", P.point("vtail"), P("vtail", "root_chord"), (
-            Partition(span=P("vtail", "span"), taper=P("vtail", "taper"),
-                      sweep=P("vtail", "sweep_qc"), sweep_chord=0.25,
-                      dihedral=math.pi / 2, n_span=P.count("vtail", "n_span"),
-                      n_chord=P.count("vtail", "n_chord"), controls=(rudder,)),),
-            mirrored=False))
-    if fuselage:
+        surfaces.append(Surface("vtail", P.point("vtail"), P("vtail", "root_chord"),
+                                _fin_partitions(P, rudder), mirrored=False))
+    fus = {False: (), None: (), "none": (), True: ("h", "v"), "both": ("h", "v"),
+           "horizontal": ("h",), "vertical": ("v",)}
+    if fuselage not in fus:
+        raise ValueError(f"fuselage must be False, True, 'none', 'horizontal', 'vertical' or "
+                         f"'both', got {fuselage!r}")
+    if "h" in fus[fuselage]:
         span_h = P("fuselage_h", "span")
         surfaces.append(Surface("fuselage_h", P.point("fuselage_h"),
                                 P("fuselage_h", "root_chord"), (
@@ -151,6 +183,7 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
                       sweep=math.atan2(P("fuselage_h", "le_offset"), span_h), sweep_chord=0.0,
                       n_span=P.count("fuselage_h", "n_span"),
                       n_chord=P.count("fuselage_h", "n_chord")),)))
+    if "v" in fus[fuselage]:
         surfaces.append(Surface("fuselage_v", P.point("fuselage_v"),
                                 P("fuselage_v", "root_chord"), (
             Partition(span=P("fuselage_v", "height"), sweep_chord=0.0, dihedral=math.pi / 2,

@@ -39,6 +39,7 @@ class Lattice:
     ``seg_blocks`` (start, edge nodes, chordwise panels) per partition side; ``ia``/``ib``
     are the columns of a panel's bound-vortex ends, ``start_a``/``start_b`` the groups of
     its two edges (see :mod:`vcwing.vlm.influence`).
+    ``corners`` (N, 4, 3) panel corners (for plots).
     Strip arrays (M): ``strip_table`` DataFrame-ready dict (surface, side, y, z, chord,
     width, dy ...), ``te_a``/``te_b`` trailing-edge points bounding each strip.
     """
@@ -72,6 +73,7 @@ class Lattice:
     surface_names: tuple
     mirror: np.ndarray | None = None
     centre: np.ndarray | None = None
+    corners: np.ndarray | None = None
 
     @property
     def n_panels(self) -> int:
@@ -96,7 +98,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
     from ..geometry import spacing
 
     acc = {k: [] for k in ("A", "B", "C", "M", "n0", "area", "xc", "strip", "surface",
-                           "incidence", "camber", "variable")}
+                           "incidence", "camber", "variable", "corners")}
     ctrl = {k: [] for k in CONTROL_INPUTS}
     hinge = {}
     seg_P, seg_Q, seg_inf = [], [], []
@@ -167,6 +169,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
                 p00, p10 = corners[:-1, :-1], corners[1:, :-1]
                 p01, p11 = corners[:-1, 1:], corners[1:, 1:]
                 ar = 0.5 * np.linalg.norm(np.cross(p11 - p00, p10 - p01), axis=-1)
+                acc["corners"].append(np.stack([p00, p10, p11, p01], axis=2).reshape(-1, 4, 3))
                 acc["area"].append(ar.ravel())
                 acc["xc"].append(np.broadcast_to(uc, (ns, nc)).ravel())
                 strips = n_strip + np.arange(ns)
@@ -218,7 +221,8 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
         seg_blocks=np.array(seg_blocks, dtype=int),
         ia=np.concatenate(ia), ib=np.concatenate(ib), start_a=np.concatenate(sa),
         start_b=np.concatenate(sb), te_a=np.concatenate(te_a), te_b=np.concatenate(te_b),
-        strips=strips, surface_names=names, mirror=mirror, centre=centre)
+        strips=strips, surface_names=names, mirror=mirror, centre=centre,
+        corners=cat["corners"])
 
 
 def _mirror_map(C, M):
