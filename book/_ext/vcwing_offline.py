@@ -4,6 +4,8 @@
   (``_static/vcwing/plotly.min.js``) and loads it, synchronously in ``<head>``, only on
   pages whose body holds a plotly figure (``vcwing.interactive.show`` emits a ``text/html``
   part made with ``include_plotlyjs=False``).  The JS always matches the Python package.
+- Removes duplicated identical ``<script>`` entries (sphinx-thebe's inline configuration
+  is added twice under jupyter-book 1, a JavaScript error on every page).
 - myst-nb warns "skipping unknown output mime type" for plotly's JSON part even when the
   same output has the ``text/html`` part that the book shows; that one message is
   filtered, and instead every notebook is checked for plotly outputs *without* a
@@ -65,6 +67,28 @@ def copy_plotly(app):
 def add_plotly_to_page(app, pagename, templatename, context, doctree):
     if PLOTLY_MARKER in context.get("body", ""):
         app.builder.add_js_file(PLOTLY_JS, priority=300)
+
+
+def dedupe_scripts(app, pagename, templatename, context, doctree):
+    """Drop repeated identical scripts from a page.
+
+    sphinx-thebe and sphinx-togglebutton add their inline configuration scripts in
+    ``env-before-read-docs``, which under jupyter-book 1 / Sphinx 7.4 ends up twice in
+    every page; the second ``const THEBE_JS_URL`` is a JavaScript error on every page.
+    """
+    scripts = context.get("script_files")
+    if not scripts:
+        return
+    seen, unique = set(), []
+    for js in scripts:
+        attrs = getattr(js, "attributes", {}) or {}
+        key = (getattr(js, "filename", None) or "",  # None and "" both mean inline
+               tuple(sorted((k, str(v)) for k, v in attrs.items())))
+        if key not in seen:
+            seen.add(key)
+            unique.append(js)
+    if len(unique) != len(scripts):
+        context["script_files"] = unique
 
 
 def _is_external(url: str) -> bool:
@@ -139,5 +163,7 @@ def setup(app):
     app.add_config_value("vcwing_offline_strict", True, "html")
     app.connect("builder-inited", copy_plotly)
     app.connect("html-page-context", add_plotly_to_page)
+    app.connect("html-page-context", dedupe_scripts, priority=900)
     app.connect("build-finished", check_offline, priority=900)
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}
+

@@ -1,0 +1,250 @@
+"""Headless-Chromium tests of the built book: offline, complete, interactive.
+
+The book in ``_build/html`` is served from a local ``http.server`` thread on 127.0.0.1
+(it is built with ``jupyter-book build .`` first if it is missing; a failed build fails
+the tests; ``VCWING_BOOK_HTML`` points the tests at another build).  Every request of the
+browser is routed: anything for another host is aborted and recorded, and the tests
+assert that no page asked for one.  The page list is every HTML page of the build, so
+new chapters get the same checks:
+
+- no request to another host, no local request that fails (404), no JavaScript error;
+- every image has loaded, every plotly figure has been drawn, math has been typeset;
+- every plotly slider changes what is plotted when it is moved (no kernel);
+- chapter 3: the delta_k slider changes the camber line and its maximum-camber marker.
+
+Needs Debian ``chromium`` (``bash tools/setup.sh --browser``) and playwright.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import json
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parents[2]
+HTML = Path(os.environ.get("VCWING_BOOK_HTML", ROOT / "_build" / "html"))  # override: tests
+CHROMIUM = os.environ.get("VCWING_CHROMIUM", "/usr/bin/chromium")
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run",
+         "--disable-dev-shm-usage"]
+LOCAL_HOSTS = {"127.0.0.1", "localhost"}
+CHAPTER3 = "notebooks/03_mathematical_model.html"
+SKIP_DIRS = {"_static", "_sources", "_images", "_sphinx_design_static"}
+
+
+def build_book() -> None:
+    """Build the book if it is missing; fail loudly if the build fails."""
+    if (HTML / "index.html").is_file():
+        return
+    jb = Path(sys.executable).with_name("jupyter-book")
+    cmd = [str(jb) if jb.exists() else "jupyter-book", "build", "."]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    if proc.returncode != 0 or not (HTML / "index.html").is_file():
+        pytest.fail(f"book build failed ({' '.join(cmd)}, exit {proc.returncode}):\n"
+                    f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}", pytrace=False)
+
+
+def book_pages() -> list[str]:
+    return sorted(str(p.relative_to(HTML)).replace(os.sep, "/") for p in HTML.rglob("*.html")
+                  if not SKIP_DIRS & set(p.relative_to(HTML).parts))
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):  # keep pytest output clean
+        pass
+
+
+@pytest.fixture(scope="module")
+def site():
+    build_book()
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}/"
+    server.shutdown()
+    server.server_close()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not Path(CHROMIUM).exists():
+        pytest.fail(f"Chromium not found at {CHROMIUM}: run `bash tools/setup.sh --browser` "
+                    "(Debian package chromium) or set VCWING_CHROMIUM", pytrace=False)
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
+        yield b
+        b.close()
+
+
+class Visit:
+    """One page load with every request routed and recorded."""
+
+    def __init__(self, browser, url):
+        self.external, self.failed, self.errors = [], [], []
+        self.context = browser.new_context(viewport={"width": 1280, "height": 900})
+        self.context.route("**/*", self._route)
+        self.page = self.context.new_page()
+        self.page.on("pageerror", lambda exc: self.errors.append(str(exc)))
+        self.page.on("response", self._response)
+        self.page.goto(url, wait_until="networkidle", timeout=60_000)
+        # MathJax typesets asynchronously after loading: wait for it
+        self.page.evaluate("""async () => { if (window.MathJax && MathJax.startup &&
+                                                MathJax.startup.promise) {
+                                              await MathJax.startup.promise; } }""")
+
+    def _route(self, route):
+        u = urlsplit(route.request.url)
+        if u.scheme in ("http", "https", "ws", "wss") and u.hostname not in LOCAL_HOSTS:
+            self.external.append(route.request.url)
+            route.abort()
+        else:
+            route.continue_()
+
+    def _response(self, response):
+        if response.status >= 400 and urlsplit(response.url).path != "/favicon.ico":
+            self.failed.append(f"{response.status} {response.url}")
+
+    def close(self):
+        self.context.close()
+
+
+@pytest.fixture(scope="module")
+def visits(site, browser):
+    """Every page of the book, loaded once (module-wide), with its problems."""
+    out = {}
+    for name in book_pages():
+        v = Visit(browser, site + name)
+        info = v.page.evaluate("""() => ({
+            brokenImages: Array.from(document.images)
+                .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src),
+            plots: document.querySelectorAll('.plotly-graph-div').length,
+            drawn: Array.from(document.querySelectorAll('.plotly-graph-div'))
+                .filter(g => g.querySelector('.main-svg')).length,
+            mathSource: document.querySelectorAll('.math, span.math, div.math').length,
+            mathTypeset: document.querySelectorAll('mjx-container').length,
+            plotlyLoaded: typeof window.Plotly !== 'undefined',
+        })""")
+        out[name] = (v, info)
+    yield out
+    for v, _ in out.values():
+        v.close()
+
+
+def test_book_has_pages(site):
+    pages = book_pages()
+    assert "index.html" in pages
+    assert CHAPTER3 in pages, f"chapter 3 page missing from the build: {pages}"
+
+
+def test_no_request_leaves_localhost(visits):
+    bad = {name: v.external for name, (v, _) in visits.items() if v.external}
+    assert not bad, f"pages requested other hosts: {json.dumps(bad, indent=1)}"
+
+
+def test_no_failed_local_request_or_js_error(visits):
+    failed = {name: v.failed for name, (v, _) in visits.items() if v.failed}
+    errors = {name: v.errors for name, (v, _) in visits.items() if v.errors}
+    assert not failed, f"local requests failed: {json.dumps(failed, indent=1)}"
+    assert not errors, f"JavaScript errors: {json.dumps(errors, indent=1)}"
+
+
+def test_images_plots_and_math_render(visits):
+    problems = {}
+    for name, (_, info) in visits.items():
+        msg = []
+        if info["brokenImages"]:
+            msg.append(f"broken images {info['brokenImages']}")
+        if info["plots"] and info["drawn"] != info["plots"]:
+            msg.append(f"{info['plots'] - info['drawn']} of {info['plots']} plotly figures "
+                       f"not drawn (plotly.js loaded: {info['plotlyLoaded']})")
+        if info["mathSource"] and not info["mathTypeset"]:
+            msg.append(f"{info['mathSource']} math elements but nothing typeset by MathJax")
+        if msg:
+            problems[name] = msg
+    assert not problems, json.dumps(problems, indent=1)
+    assert visits[CHAPTER3][1]["mathTypeset"] > 0  # chapter 3 has equations
+
+
+# plotly keeps base64 typed-array specs in gd.data; _fullData holds the decoded arrays
+SNAPSHOT = """gd => JSON.stringify({
+    data: gd._fullData.map(t => [t.x, t.y, t.z, t.visible].map(
+        a => (a && a.length !== undefined && typeof a !== 'string') ? Array.from(a) : a)),
+    title: gd.layout.title && gd.layout.title.text,
+    active: gd.layout.sliders[0].active})"""
+
+
+def move_slider(page, index, fraction):
+    """Scroll the index-th slider figure into view and click its rail at `fraction`."""
+    gd = page.locator(".plotly-graph-div").nth(index)
+    rail = gd.locator(".slider-rail-rect").first
+    rail.scroll_into_view_if_needed()
+    box = rail.bounding_box()
+    assert box and box["width"] > 0, "slider rail is not visible"
+    page.mouse.click(box["x"] + fraction * box["width"], box["y"] + box["height"] / 2)
+    page.wait_for_timeout(300)
+    return gd
+
+
+def slider_indices(page):
+    return page.evaluate("""() => Array.from(document.querySelectorAll('.plotly-graph-div'))
+        .map((g, i) => (g.layout && g.layout.sliders && g.layout.sliders.length) ? i : -1)
+        .filter(i => i >= 0)""")
+
+
+def test_every_slider_changes_the_plot(visits):
+    """Kernel-free sliders: moving any slider on any page changes the plotted data."""
+    unchanged = []
+    for name, (v, _) in visits.items():
+        for i in slider_indices(v.page):
+            gd = v.page.locator(".plotly-graph-div").nth(i)
+            steps = gd.evaluate("gd => gd.layout.sliders[0].steps.length")
+            active = gd.evaluate("gd => gd.layout.sliders[0].active || 0")
+            target = 0.1 if active > steps / 2 else 0.9
+            before = gd.evaluate(SNAPSHOT)
+            move_slider(v.page, i, target)
+            after = gd.evaluate(SNAPSHOT)
+            if after == before:
+                unchanged.append(f"{name} figure {i}")
+    assert not unchanged, f"sliders that did not change the plot: {unchanged}"
+    errors = {name: v.errors for name, (v, _) in visits.items() if v.errors}
+    assert not errors, f"JavaScript errors after moving sliders: {errors}"
+
+
+def test_chapter3_camber_slider(site, browser):
+    """The delta_k slider redraws the camber line and moves the maximum-camber marker."""
+    v = Visit(browser, site + CHAPTER3)
+    try:
+        idx = v.page.evaluate("""() => Array.from(document.querySelectorAll('.plotly-graph-div'))
+            .findIndex(g => g.layout && g.layout.sliders && g.layout.sliders.length &&
+                 (g.layout.sliders[0].currentvalue.prefix || '').startsWith('δk'))""")
+        assert idx >= 0, "no plotly slider for delta_k on the chapter 3 page"
+        gd = v.page.locator(".plotly-graph-div").nth(idx)
+        read = """gd => ({y: Array.from(gd._fullData[0].y),
+                         marker: Array.from(gd._fullData[2].y),
+                         title: gd.layout.title.text, active: gd.layout.sliders[0].active,
+                         n: gd.layout.sliders[0].steps.length})"""
+        before = gd.evaluate(read)
+        move_slider(v.page, idx, 0.95)
+        after = gd.evaluate(read)
+        assert after["active"] > before["active"], (before["active"], after["active"])
+        assert after["title"] != before["title"]
+        assert len(after["y"]) == len(before["y"])
+        # camber scales with 1 + delta_k: a larger delta_k gives a larger camber line
+        assert max(after["y"]) > 1.5 * max(before["y"]) > 0
+        assert max(after["marker"]) > max(before["marker"])
+        assert not v.external and not v.errors, (v.external, v.errors)
+    finally:
+        v.close()
