@@ -76,7 +76,8 @@ __all__ = [
     "aero_matrices", "system_matrices", "state_space", "eigenvalues", "modal_table",
     "is_stable", "verdict", "frequency_response", "bode_features", "speed_sweep",
     "stability_boundary", "slider_data", "slider_point", "vmo_tas", "with_inputs",
-    "table_5_3", "table_5_4", "CITATION_V_VMO",
+    "table_5_3", "table_5_4", "CITATION_V_VMO", "approach_state", "bode_figure",
+    "sweep_figure",
 ]
 
 VARIANTS = ("printed", "published", "consistent")
@@ -90,10 +91,14 @@ class AeroInputs:
     (y_W), ``cl_alpha`` strip lift-curve slope [1/rad] (Table 5.3), ``chord`` and ``width``
     [m] (needed by the consistent variant only; ``None`` otherwise), ``a_strip`` and
     ``r_strip`` [m] (c/4 -> elastic axis, elastic axis -> 3c/4; default a/r scaled with the
-    chord), ``cl_delta_c`` [-] and ``cm_delta_c`` [-] (strip d cl/d delta_c, d cm_ac/d
-    delta_c; consistent variant).  Wing level (Table 5.4, C.1): ``a``, ``r`` [m],
-    ``CL_alpha`` [1/rad], ``Cm_alpha`` [1/rad], ``CL_delta_c`` [-], ``S_w`` [m^2],
-    ``c_ref`` [m], ``semispan`` [m] (mode-shape length s of Eq 3.12-3.14).
+    chord), ``cl_delta_c`` [-], ``cm_delta_c`` [-] and ``cm_alpha`` [1/rad] (strip
+    d cl/d delta_c and d cm_c/4 / d delta_c, d alpha, pitching moment about the strip's
+    quarter chord, nose up; consistent variant; None = 0).  Wing level (Table 5.4, C.1):
+    ``a``, ``r`` [m], ``CL_alpha`` [1/rad], ``Cm_alpha`` [1/rad], ``CL_delta_c`` [-], ``S_w`` [m^2],
+    ``c_ref`` [m], ``semispan`` [m] (mode-shape length s of Eq 3.12-3.14);
+    ``CL_delta_c_aircraft`` (information: the whole aircraft's CL_delta_c when
+    ``CL_delta_c`` is a half-wing value).  ``width`` is the strip width that normalizes
+    ``cl`` (lift = q chord width cl); the apparent-mass terms use it as the span length.
     """
 
     y: np.ndarray
@@ -112,13 +117,15 @@ class AeroInputs:
     r_strip: np.ndarray | None = None
     cl_delta_c: np.ndarray | None = None
     cm_delta_c: np.ndarray | None = None
+    cm_alpha: np.ndarray | None = None
+    CL_delta_c_aircraft: float | None = None
     source: str = ""
 
     def __post_init__(self):
         y = np.asarray(self.y, float)
         n = y.size
         for name in ("y", "cl_alpha", "chord", "width", "a_strip", "r_strip", "cl_delta_c",
-                     "cm_delta_c"):
+                     "cm_delta_c", "cm_alpha"):
             v = getattr(self, name)
             if v is None:
                 continue
@@ -215,17 +222,85 @@ def published_structure():
         options={"source": "published: Table 5.1 (wing)"})
 
 
+def approach_state():
+    """The flight state of Table 4.1 (RCAM segment 1: h, V, alpha, delta_e) as a
+    ``vcwing.vlm.FlightState``."""
+    from vcwing import data, vlm
+
+    t = data.table("4.1").set_index("parameter")["value"]
+    return vlm.FlightState(alpha=math.radians(t["alpha_deg"]), V=float(t["V"]),
+                           h=float(t["h"]), delta_e=math.radians(t["delta_e_deg"]))
+
+
+def _strip_moments(sol, q):
+    """Pitching moment about each strip's quarter chord, nose up about +y_W [N m], from
+    the panel forces of a VLM solution (wing frame x aft, z up)."""
+    lat, st = sol.lattice, sol.strips
+    F = np.asarray(sol.forces, float)  # (n_panels, 3)
+    xq = st["x_qc"].to_numpy()[lat.strip]
+    zq = st["z"].to_numpy()[lat.strip]
+    P = np.asarray(lat.M, float)
+    my = (P[:, 2] - zq) * F[:, 0] - (P[:, 0] - xq) * F[:, 2]
+    return np.bincount(lat.strip, weights=my, minlength=len(st))
+
+
 @lru_cache(maxsize=None)
-def vcwing_aero() -> AeroInputs:
-    """Aerodynamic inputs computed by vcwing: strip slopes, chords and widths of the right
-    wing from ``vcwing.vlm.strip_lift_slopes`` (Table 5.3) at the Table 4.1 flight state,
-    strip camber derivatives from the VLM, aircraft CL_alpha, Cm_alpha, CL_delta_c from
-    ``vcwing.vlm.derivatives``, elastic-axis position per strip from ``vcwing.sections``."""
-    return _vcwing_aero()
+def vcwing_aero(h_step=1e-4) -> AeroInputs:
+    """Aerodynamic inputs computed by vcwing at the Table 4.1 state (:func:`approach_state`).
 
+    Strips (right wing, root to tip): y, chord, in-plane width and cl_alpha from
+    ``vcwing.vlm.linearize`` (the Table 5.3 analogue of ``strip_lift_slopes``), d cl/d
+    delta_c from the same linearization; d cm_c/4 / d alpha and d cm_c/4 / d delta_c by
+    central differences (step ``h_step``) of ``vcwing.vlm.solve`` panel forces (Table 5.3
+    has no moments).  Aircraft: CL_alpha, Cm_alpha (about the CG).  CL_delta_c: the
+    right wing's camber lift on S_w, sum_i c_i dy_i dcl_i/d delta_c / S_w -- the whole
+    aircraft's is zero by antisymmetry (right wing +delta_c, left -delta_c, Eq 3.10) in a
+    linear lattice, and the half-wing model of Sec. 3.3 needs its own wing's.  Geometry:
+    S_w, c_ref of the aircraft, semispan of the wing (in plane).  Elastic axis: the y_W
+    axis (Sec. 3.1) evaluated where our planform's chord equals c_ref (y = 3.69 m for the
+    Citation V, where Table C.1 puts the MAC): a = -x_LE - c/4, r = 3c/4 + x_LE; the strips
+    keep the same chord fraction (a_i = a c_i / c_ref), because the swept leading edge
+    crosses x_W = 0 near the tip.
+    """
+    import vcwing
+    from vcwing import vlm
 
-def _vcwing_aero() -> AeroInputs:  # pragma: no cover - wired when vlm/sections land
-    raise NotImplementedError("vcwing_aero needs vcwing.vlm.strip_lift_slopes")
+    ac = vcwing.citation_v()
+    state = approach_state()
+    lin = vlm.linearize(ac, state, inputs=("alpha", "delta_c"))
+    st = lin.solution.strips
+    sel = np.flatnonzero((st["surface"] == "wing").to_numpy() & (st["side"] >= 0).to_numpy())
+    sel = sel[np.argsort(st["y"].to_numpy()[sel])]
+    s = st.iloc[sel]
+    chord, width = s["chord"].to_numpy(), s["width"].to_numpy()
+    q = state.dynamic_pressure
+    den = q * chord**2 * width
+    cm = {}
+    for name in ("alpha", "delta_c"):
+        x0 = getattr(state, name)
+        mp = _strip_moments(vlm.solve(ac, replace(state, **{name: x0 + h_step})), q)[sel]
+        mm = _strip_moments(vlm.solve(ac, replace(state, **{name: x0 - h_step})), q)[sel]
+        cm[name] = (mp - mm) / (2 * h_step) / den
+    wing = ac.surface("wing")
+    stn = wing.stations()
+    y_st = np.hypot(np.asarray(stn["le"])[:, 1], np.asarray(stn["le"])[:, 2])
+    c_st, x_st = np.asarray(stn["chord"]), np.asarray(stn["le"])[:, 0]
+    order = np.argsort(c_st)  # chord decreases outboard: invert c(y)
+    y_ref = float(np.interp(ac.c, c_st[order], y_st[order]))
+    x_le = float(np.interp(y_ref, y_st, x_st))
+    a, r = -x_le - ac.c / 4, 0.75 * ac.c + x_le
+    semispan = float(y_st[-1])
+    co = lin.coef
+    return AeroInputs(
+        y=s["y"].to_numpy(), cl_alpha=lin.strip_cl["alpha"].to_numpy()[sel], a=a, r=r,
+        CL_alpha=float(co.loc["CL", "alpha"]), Cm_alpha=float(co.loc["Cm", "alpha"]),
+        CL_delta_c=float(np.sum(chord * width * lin.strip_cl["delta_c"].to_numpy()[sel])
+                         / ac.S), S_w=float(ac.S), c_ref=float(ac.c),
+        semispan=semispan, chord=chord, width=width,
+        cl_delta_c=lin.strip_cl["delta_c"].to_numpy()[sel], cm_delta_c=cm["delta_c"],
+        cm_alpha=cm["alpha"], CL_delta_c_aircraft=float(co.loc["CL", "delta_c"]),
+        source=f"vcwing: VLM at Table 4.1 (alpha {math.degrees(state.alpha):.2f} deg, "
+               f"V {state.V:g} m/s, h {state.h:g} m); EA on y_W at c = c_ref (y {y_ref:.3f} m)")
 
 
 def _resolve_structure(structure, variant):
@@ -312,17 +387,27 @@ def _strip_sums(aero: AeroInputs, variant: str):
         bd = Sw * np.array([aero.CL_delta_c, a * aero.CL_delta_c])
         return Cs, Ks, ba, bd
     c, dy = aero.chord, aero.width
-    a = aero.a_strip if aero.a_strip is not None else aero.a * c / aero.c_ref
-    r = aero.r_strip if aero.r_strip is not None else aero.r * c / aero.c_ref
+    a, r = _strip_arms(aero)
     wt = c * dy * cl  # q * wt = dL_i/d alpha_i  [m^2]
+    zero = np.zeros_like(c)
+    cma = aero.cm_alpha if aero.cm_alpha is not None else zero
+    mt = a * wt + c * c * dy * cma  # q * mt = dM_ea,i / d alpha_i  [m^3]
     Cs = np.array([[-np.sum(wt * W * W), np.sum(wt * r * W * H)],
-                   [-np.sum(wt * a * W * H), np.sum(wt * a * r * H * H)]])
-    Ks = np.array([[0.0, np.sum(wt * W * H)], [0.0, np.sum(wt * a * H * H)]])
-    ba = np.array([np.sum(wt * W), np.sum(wt * a * H)])
-    cld = aero.cl_delta_c if aero.cl_delta_c is not None else np.zeros_like(c)
-    cmd = aero.cm_delta_c if aero.cm_delta_c is not None else np.zeros_like(c)
+                   [-np.sum(mt * W * H), np.sum(mt * r * H * H)]])
+    Ks = np.array([[0.0, np.sum(wt * W * H)], [0.0, np.sum(mt * H * H)]])
+    ba = np.array([np.sum(wt * W), np.sum(mt * H)])
+    cld = aero.cl_delta_c if aero.cl_delta_c is not None else zero
+    cmd = aero.cm_delta_c if aero.cm_delta_c is not None else zero
     bd = np.array([np.sum(c * dy * cld * W), np.sum(c * dy * (a * cld + c * cmd) * H)])
     return Cs, Ks, ba, bd
+
+
+def _strip_arms(aero: AeroInputs):
+    """Per-strip (a_i, r_i) [m]: given, or the elastic axis at the chord fraction that a
+    and r imply on c_ref (a_i = a c_i / c_ref, r_i = r c_i / c_ref)."""
+    a = aero.a_strip if aero.a_strip is not None else aero.a * aero.chord / aero.c_ref
+    r = aero.r_strip if aero.r_strip is not None else aero.r * aero.chord / aero.c_ref
+    return a, r
 
 
 def _noncirculatory(aero: AeroInputs):
@@ -333,8 +418,7 @@ def _noncirculatory(aero: AeroInputs):
     W, H = mode_shapes(aero.y, aero.semispan)
     b = 0.5 * aero.chord
     dy = aero.width
-    a_i = aero.a_strip if aero.a_strip is not None else aero.a * aero.chord / aero.c_ref
-    ah = a_i / b - 0.5
+    ah = _strip_arms(aero)[0] / b - 0.5
     k = np.pi * b * b * dy
     Ma = np.array([[np.sum(k * W * W), np.sum(k * b * ah * W * H)],
                    [np.sum(k * b * ah * W * H), np.sum(k * b * b * (0.125 + ah * ah) * H * H)]])
@@ -552,8 +636,12 @@ class StabilityBoundary:
     ``unstable_at_min``: the system is already unstable at ``V_range[0]`` (then the
     boundary lies below the searched range; a quasi-steady model without apparent mass can
     be unstable at any speed > 0).  ``crossings``: every stability change found, as
-    (V, "onset"|"recovery", "oscillatory"|"real", f_Hz).  Roots: grid brackets refined by
-    scipy.optimize.brentq (xtol 1e-6 m/s).
+    (V, "onset"|"recovery", "oscillatory"|"real", f_Hz).  ``stable_intervals``: the
+    speed ranges (V_lo, V_hi) inside ``V_range`` where every eigenvalue has Re < 0
+    (damped) or the system is conservative (undamped), from the roots of the largest real
+    part.  Roots: grid brackets refined by scipy.optimize.brentq (xtol 1e-6 m/s).
+    A flutter "onset" after the system is already unstable (e.g. a real pair turning
+    complex beyond divergence) is listed but read ``stable_intervals`` first.
     """
 
     variant: str
@@ -566,6 +654,7 @@ class StabilityBoundary:
     flutter_frequency: float | None
     unstable_at_min: bool
     crossings: tuple = field(default_factory=tuple)
+    stable_intervals: tuple = field(default_factory=tuple)
 
 
 def _roots(fun, grid):
@@ -647,10 +736,25 @@ def stability_boundary(variant="consistent", h=1000.0, *, V_range=(1.0, 300.0), 
         if d > 0 and V_fl is None:
             V_fl, f_fl = v, f
     crossings.sort()
+    if damping:
+        edges = [v for v, _ in _roots(lambda V: float(eig(V).real.max()) / scale, grid)]
+    else:
+        edges = sorted({v for v, _ in div} | {v for v, _ in fl})
+    pts = [lo, *edges, hi]
+    intervals = []
+    for v0, v1 in zip(pts[:-1], pts[1:], strict=True):
+        vm = math.sqrt(v0 * v1)
+        ok = (eig(vm).real.max() < -tol) if damping else (disc(vm) >= 0 and detK(vm) > 0)
+        if ok:
+            if intervals and intervals[-1][1] == v0:
+                intervals[-1] = (intervals[-1][0], v1)
+            else:
+                intervals.append((v0, v1))
     return StabilityBoundary(variant=variant, h=float(h), V_range=(lo, hi), damping=damping,
                              apparent_mass=apparent_mass, divergence_speed=V_div,
                              flutter_speed=V_fl, flutter_frequency=f_fl,
-                             unstable_at_min=unstable0, crossings=tuple(crossings))
+                             unstable_at_min=unstable0, crossings=tuple(crossings),
+                             stable_intervals=tuple(intervals))
 
 
 # ----------------------------------------------------------------------------- slider data
@@ -732,6 +836,10 @@ def table_5_4(aero=None) -> pd.DataFrame:
     rows = [(n, getattr(ours, n), getattr(pub, n), u) for n, u in
             (("a", "m"), ("r", "m"), ("CL_alpha", "1/rad"), ("Cm_alpha", "1/rad"),
              ("CL_delta_c", "-"))]
+    if ours.CL_delta_c_aircraft is not None:
+        rows[-1] = ("CL_delta_c (right wing on S_w)", ours.CL_delta_c, pub.CL_delta_c, "-")
+        rows.append(("CL_delta_c (whole aircraft)", ours.CL_delta_c_aircraft,
+                     pub.CL_delta_c, "-"))
     df = pd.DataFrame(rows, columns=["parameter", "ours", "published", "unit"])
     df["diff_pct"] = 100 * (df["ours"] / df["published"] - 1)
     return df
@@ -740,3 +848,82 @@ def table_5_4(aero=None) -> pd.DataFrame:
 def with_inputs(aero: AeroInputs, **changes) -> AeroInputs:
     """A copy of ``aero`` with fields replaced (e.g. a different a or strip slopes)."""
     return replace(aero, **changes)
+
+
+# ----------------------------------------------------------------------------- figures
+def bode_figure(systems: dict, inp="alpha", f_hz=None, *, features=None, title=""):
+    """Matplotlib Bode plot (magnitude [dB], phase [deg] against frequency [Hz], log axis)
+    of the w and theta responses to input ``inp`` ("alpha" or "delta_c") for each
+    ``{label: system}``; ``features`` (bode_features DataFrame) marks peaks and troughs of
+    the first system.  Magnitudes: w [m] and theta [rad] per unit input (rad or -)."""
+    import matplotlib.pyplot as plt
+
+    if inp not in ("alpha", "delta_c"):
+        raise ValueError(f"inp={inp!r}; valid: 'alpha', 'delta_c'")
+    j = 0 if inp == "alpha" else 1
+    f_hz = np.logspace(0, np.log10(200.0), 4000) if f_hz is None else np.asarray(f_hz)
+    fig, axes = plt.subplots(2, 2, figsize=(11, 5.5), sharex=True)
+    for k, (label, sys) in enumerate(systems.items()):
+        G = frequency_response(sys, f_hz)[:, j, :]
+        for i in range(2):
+            with np.errstate(divide="ignore"):
+                axes[0, i].semilogx(f_hz, 20 * np.log10(np.abs(G[i])), f"C{k}-", lw=1.2,
+                                    label=label)
+            axes[1, i].semilogx(f_hz, np.degrees(np.unwrap(np.angle(G[i]))), f"C{k}-",
+                                lw=1.2)
+    if features is not None:
+        for i, out in enumerate(("w", "theta")):
+            sel = features[(features.input == inp) & (features.output == out)]
+            for _, r in sel.iterrows():
+                axes[0, i].plot(r.f_Hz, r.magnitude_dB, "kv" if r.kind == "peak" else "k^",
+                                ms=5)
+                axes[0, i].annotate(f"{r.f_Hz:.1f}", (r.f_Hz, r.magnitude_dB),
+                                    textcoords="offset points", xytext=(3, 4), fontsize=7)
+    units = {"w": "m", "theta": "rad"}
+    iu = "rad" if inp == "alpha" else "-"
+    for i, out in enumerate(("w", "theta")):
+        axes[0, i].set_ylabel(f"|{out}/{inp}| [dB re 1 {units[out]}/{iu}]")
+        axes[1, i].set_ylabel("phase [deg]")
+        axes[1, i].set_xlabel("frequency [Hz]")
+        for ax in axes[:, i]:
+            ax.grid(alpha=0.3, which="both")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def sweep_figure(sweeps: dict, *, title=""):
+    """Root locus (Im against Re [1/s]), V-g (damping ratio against V [m/s]) and V-f
+    (damped frequency [Hz] against V) for ``{label: speed_sweep DataFrame}``; oscillatory
+    modes only in V-g and V-f (real roots have no frequency)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for k, (label, sw) in enumerate(sweeps.items()):
+        osc = sw[sw.imag > 1e-6]
+        sc = axes[0].scatter(sw.real, sw.imag / (2 * np.pi), c=sw.V, s=4, cmap="viridis",
+                             marker="os^d"[k % 4], label=label)
+        for m in sorted(osc["mode"].unique()):
+            o = osc[osc["mode"] == m].sort_values("V")
+            axes[1].plot(o.V, o.zeta, f"C{k}.", ms=2)
+            axes[2].plot(o.V, o.f_d, f"C{k}.", ms=2)
+        axes[1].plot([], [], f"C{k}o", label=label)
+    fig.colorbar(sc, ax=axes[0], label="V [m/s]")
+    axes[0].axvline(0, color="k", lw=0.8)
+    axes[0].set_xlabel("Re λ [1/s]")
+    axes[0].set_ylabel("Im λ / 2π [Hz]")
+    axes[0].set_title("root locus")
+    axes[1].axhline(0, color="k", lw=0.8)
+    axes[1].set_xlabel("V [m/s]")
+    axes[1].set_ylabel("damping ratio ζ [-] (g ≈ 2ζ)")
+    axes[1].set_title("V-g")
+    axes[2].set_xlabel("V [m/s]")
+    axes[2].set_ylabel("frequency [Hz]")
+    axes[2].set_title("V-f")
+    axes[1].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
