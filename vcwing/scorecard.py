@@ -183,6 +183,17 @@ def _pct(ratio):
     return 100.0 * float(ratio)
 
 
+def _q(qid):
+    """A quoted value of data/quoted_values.csv, for prose (formatted with :g)."""
+    return f"{published_value(f'Q|{qid}'):g}"
+
+
+def _approach():
+    """(V [m/s], h [m]) of the Table 4.1 flight state."""
+    t = _t41()
+    return float(t["V"]), float(t["h"])
+
+
 # ============================================================================ shared solves
 @lru_cache(maxsize=None)
 def _aircraft(form="standard"):
@@ -241,7 +252,9 @@ def rows_camber():
     rows = []
     lo_p, hi_p = cb.delta_k_limits(form="printed")
     lo_s, hi_s = cb.delta_k_limits(form="standard")
-    why = ("the quoted bound is the printed, sampled 6 %c limit {v:.4f} rounded to 0.05 "
+    six = published_value("Q|camber_limit")
+    why = ("the quoted bound is the printed, sampled " + f"{six:g}" + " %c limit {v:.4f} "
+           "rounded to 0.05 "
            "(Table 5.2 then shows {z:.3f} %c at 2.25)")
     dc_lim = published_value("Q|delta_c_at_limit")
     z225 = 100 * float(cb.max_camber(dc_lim, form="printed", method="sampled",
@@ -249,8 +262,8 @@ def rows_camber():
     for name, dis, con in (("delta_k_max", hi_p, hi_s), ("delta_k_min", lo_p, lo_s)):
         rows.append(_num(
             f"camber.{name}", sec, f"{'upper' if name.endswith('max') else 'lower'} bound of "
-            "delta_k for |max camber| <= 6 %c", "Sec. 3.2.2, 6.1", "-", f"Q|{name}", dis, con,
-            0.005, cause=why.format(v=dis, z=z225),
+            f"delta_k for |max camber| <= {six:g} %c", "Sec. 3.2.2, 6.1", "-", f"Q|{name}",
+            dis, con, 0.005, cause=why.format(v=dis, z=z225),
             consistent=f"standard mean line: {con:.4f}", where=where))
     sym = cb.delta_k_limits(form="standard", max_camber_limit=0.0)[0]
     rows.append(_num("camber.delta_k_symmetric", sec, "delta_k of the symmetric section",
@@ -278,7 +291,6 @@ def rows_camber():
             "Table 5.2", "%c", f"T5.2|{a_deg:g}|camber_variable", var_d[i], var_c[i], 0.005,
             consistent="standard mean line (no jump at x = p): "
                        f"{var_c[i]:.3f} %c", where=where))
-    six = published_value("Q|camber_limit")
     z225_c = 100 * float(cb.max_camber(dc_lim).value)
     holds_d, holds_c = z225 <= six + 1e-9, z225_c <= six + 1e-9
     rows.append(_claim(
@@ -287,8 +299,8 @@ def rows_camber():
         f"{z225:.3f} %c at {dc_lim:g} (printed form)",
         f"{z225_c:.3f} %c at {dc_lim:g} (standard form)",
         holds_d, holds_c, cause="the printed Eq 3.4 (breakpoint at p) overstates the base "
-        "camber by 0.9 %, so 2.25 overshoots 6 %c", consistent="holds with the standard "
-        "mean line (limit 2.2626)", where=where))
+        f"camber by {_pct(var_d[0] / var_c[0] - 1):.1f} %, so {dc_lim:g} overshoots {six:g} %c",
+        consistent=f"holds with the standard mean line (limit {hi_s:.4f})", where=where))
     return rows
 
 
@@ -315,6 +327,11 @@ def rows_trim():
 
     a_t, de_t = lin("tornado")
     a_p, de_p = lin("published")
+    d = t42["published"]
+    dalpha_dCL = np.linalg.solve([[d["CL_alpha"], d["CL_de"]], [d["Cm_alpha"], d["Cm_de"]]],
+                                 [1.0, 0.0])[0]
+    dcl_pct = _pct(math.radians(published_value("Q|trim_alpha_published_deg") - a_p)
+                   / dalpha_dCL / CLr)
     tv = _trim_vlm()
     rows = [
         _num("trim.m", sec, "mass m", "Table 4.1", "kg", "T4.1|m|value", citation.mass(),
@@ -356,8 +373,9 @@ def rows_trim():
              consistent=con_note.format(it=tv.iterations), where=where),
         _num("trim.alpha_published", sec, "trim alpha, Eq 4.1 with the published column",
              "Sec. 4.1.3", "deg", "Q|trim_alpha_published_deg", a_p, a_p, 0.05,
-             cause="rounding of the printed inputs: about 1 % more required lift (rounded "
-                   "rho, g or mass) closes it", consistent="same inputs (manufacturer data)",
+             cause=f"rounding of the printed inputs: {dcl_pct:.1f} % more required lift "
+                   "(a rounded rho, g or mass) closes it",
+             consistent="same inputs (manufacturer data)",
              where=where),
         _num("trim.delta_e_published", sec, "trim delta_e, Eq 4.1 with the published column",
              "Sec. 4.1.3, 6.2", "deg", "Q|trim_delta_e_published_deg", de_p, de_p, 0.05,
@@ -460,7 +478,8 @@ def rows_aerodynamics():
     for qid, what in (("lift_excess_total", "lift area above the published curve"),
                       ("lift_excess_inboard", "of which inboard (0-50 % semi-span)"),
                       ("lift_excess_outboard", "of which outboard"),
-                      ("aileron_lift_area_excess", "aileron (11 deg) lift area above the "
+                      ("aileron_lift_area_excess",
+                       f"aileron ({_q('delta_a_at_limit_deg')} deg) lift area above the "
                        "published curve")):
         rows.append(_num(f"aero.{qid}", sec, what, "Sec. 4.1.1, 5.2.1, 6.2", "%", f"Q|{qid}",
                          None, None, 0.0, cause=nolift, consistent="not computable",
@@ -537,7 +556,8 @@ def rows_structure():
         "beam (1000 N at the tip)", "Sec. 4.2.2, 6.2", "%", "Q|beam_static_tip_error",
         e_d.loc["last_centroid", "w_error_pct"], e_c.loc["tip", "w_error_pct"], 0.05,
         consistent=f"{e_c.loc['tip', 'w_error_pct']:+.2f} % at the tip (a Ritz bound; the "
-                   "3.6 % was the exhaustion sum's bias)", where=W_STRUCT))
+                   f"{_q('beam_static_tip_error')} % was the exhaustion sum's bias)",
+        where=W_STRUCT))
     e108_d = -beam.torsion_frequency_error(disc)
     e108_c = -beam.torsion_frequency_error(cons, torsion_index="2n-1", polar_inertia="Iyy")
     rows.append(_num(
@@ -565,13 +585,13 @@ def rows_structure():
     ft_c = beam.torsion_frequencies(p["GJ"], p["Iyy"], p["semispan"],
                                     torsion_index="2n-1") / (2 * np.pi)
     rows.append(_num(
-        "struct.bending_modes_in_range", sec42, "reference-beam bending modes in 4-20 Hz",
+        "struct.bending_modes_in_range", sec42, f"reference-beam bending modes in {lo:g}-{hi:g} Hz",
         "Sec. 4.2.3, 6.2", "-", "Q|beam_bending_modes_in_range", n_in(fb), n_in(fb), 0.0,
         cause=f"f2/f1 = {fb[1] / fb[0]:.2f} > 20/4 for any uniform cantilever: at most one "
               f"bending mode ({', '.join(f'{f:.1f}' for f in fb[:2])} Hz) fits the band",
         consistent="same reference beam", where=W_STRUCT))
     rows.append(_num(
-        "struct.torsion_modes_in_range", sec42, "reference-beam torsion modes in 4-20 Hz",
+        "struct.torsion_modes_in_range", sec42, f"reference-beam torsion modes in {lo:g}-{hi:g} Hz",
         "Sec. 4.2.3, 6.2", "-", "Q|beam_torsion_modes_in_range", n_in(ft_d), n_in(ft_c), 0.0,
         cause="", consistent=f"{n_in(ft_c)} with 2n-1 and a section inertia (first mode "
         f"{ft_c[0]:.1f} Hz)", where=W_STRUCT))
@@ -594,12 +614,13 @@ def rows_structure():
         "Sec. 5.1.3, 6.3", "%", "Q|torsion_freq_deficit",
         _pct(1 - fw["dissertation"][1] / fbm["dissertation"][1]),
         _pct(1 - fw["consistent"][1] / fbm["consistent"][1]), 1.0,
-        cause="the quoted 34 % is not the ratio of the dissertation's own frequencies",
+        cause="the quoted deficit is not the ratio of the dissertation's own frequencies",
         consistent="the consistent beam and wing", where=W_WING))
     inr = {m: bool(np.all((fw[m] >= lo) & (fw[m] <= hi))) for m in fw}
     rows.append(_claim(
         "struct.wing_modes_in_range", sec51, "first wing bending and torsion modes lie in "
-        "4-20 Hz", "Sec. 6.3, 6.4", "8.3 Hz and 4.8 Hz, both in 4-20 Hz",
+        f"{lo:g}-{hi:g} Hz", "Sec. 6.3, 6.4",
+        f"{_q('wing_bending_freq')} Hz and {_q('wing_torsion_freq')} Hz, both in {lo:g}-{hi:g} Hz",
         " / ".join(f"{f:.2f}" for f in fw["dissertation"]) + " Hz",
         " / ".join(f"{f:.2f}" for f in fw["consistent"]) + " Hz", inr["dissertation"],
         inr["consistent"], cause="", consistent="with (H')^2 the torsion mode is "
@@ -711,6 +732,7 @@ def rows_roll():
         jtxt("consistent"), smooth["dissertation"], smooth["consistent"],
         cause="the camber law's added load jumps as much as the aileron's",
         consistent="holds if the relative jump is below half the aileron's", where=where))
+    six = published_value("Q|camber_limit")
     ca = roll.aileron_hinge(s["dissertation"]["base"].aircraft)
     da6 = math.degrees(cb.flap_deflection_for_max_camber(cb.MAX_CAMBER_LIMIT, ca))
     from scipy.optimize import brentq
@@ -719,13 +741,13 @@ def rows_roll():
         0.0, flap_hinge=ca, flap_delta=d, reference="deflected_chord").value)
         - cb.MAX_CAMBER_LIMIT, 0.0, math.radians(45.0), xtol=1e-8))
     rows.append(_num(
-        "roll.delta_a_at_limit", sec, "aileron deflection for 6 %c maximum camber",
+        "roll.delta_a_at_limit", sec, f"aileron deflection for {six:g} %c maximum camber",
         "Sec. 5.2, 6.3", "deg", "Q|delta_a_at_limit_deg", da6, da6_c, 0.5,
-        cause=f"the trailing-edge drop (1 - hinge) tan(delta_a) reaches 6 %c at {da6:.2f} deg; "
-              "11 deg is it rounded (and overshoots)",
+        cause=f"the trailing-edge drop (1 - hinge) tan(delta_a) reaches {six:g} %c at "
+              f"{da6:.2f} deg; {_q('delta_a_at_limit_deg')} deg is it rounded (and overshoots)",
         consistent=f"{da6_c:.1f} deg measured from the deflected chord", where=W_CAMBER))
     rows.append(_num(
-        "roll.delta_c_at_limit", sec, "camber actuation for 6 %c maximum camber",
+        "roll.delta_c_at_limit", sec, f"camber actuation for {six:g} %c maximum camber",
         "Sec. 5.2, 6.3", "-", "Q|delta_c_at_limit", cb.delta_k_limits(form="printed")[1],
         cb.delta_k_limits(form="standard")[1], 0.005,
         cause="printed, sampled limit 2.2345 rounded to 2.25", consistent="2.2626 with the "
@@ -736,7 +758,8 @@ def rows_roll():
     z22c = 100 * float(cb.max_camber(0.0, flap_hinge=ca, flap_delta=d22,
                                      reference="deflected_chord").value)
     rows.append(_num(
-        "roll.camber_at_delta_a_max", sec, "maximum camber at the 22 deg aileron limit",
+        "roll.camber_at_delta_a_max", sec,
+        f"maximum camber at the {_q('delta_a_max_deg')} deg aileron limit",
         "Sec. 5.2.2", "%c", "Q|camber_at_delta_a_max", z22, z22c, 0.05,
         cause="14.9 %c is Table 5.2's value at 25 deg, not at 22 deg",
         consistent=f"{z22c:.2f} %c from the deflected chord", where=W_CAMBER))
@@ -751,7 +774,8 @@ def rows_roll():
     less = {m: deficit[m]["Cl"] > 0 for m in s}
     rows.append(_claim(
         "roll.less_effective", sec, "variable camber (Eq 3.10) is less effective in roll than "
-        "ailerons at equal maximum camber", "Sec. 6.3, 6.4", "44 % less effective",
+        "ailerons at equal maximum camber", "Sec. 6.3, 6.4",
+        f"{_q('roll_effectiveness_deficit')} % less effective",
         f"{deficit['dissertation']['Cl']:.0f} % less", f"{deficit['consistent']['Cl']:.0f} % "
         "less", less["dissertation"], less["consistent"], cause="ours is more effective",
         consistent="holds per %c of exact maximum camber", where=where))
@@ -846,7 +870,8 @@ def rows_aeroelastic():
                         "same inputs"), where=where))
     models = _ae_models()
     F = np.logspace(np.log10(2.0), 2.0, 60_000)
-    feat = {(m, d): ae.bode_features(ae.state_space(58.0, 1000.0, damping=d, **models[m]), F)
+    V, h = _approach()
+    feat = {(m, d): ae.bode_features(ae.state_space(V, h, damping=d, **models[m]), F)
             for m in ("published", "consistent") for d in (False, True)}
     for qid, inp, out, kind, d in _BODE:
         target = published_value(f"Q|{qid}")
@@ -861,18 +886,19 @@ def rows_aeroelastic():
             consistent=("nearest feature of the consistent wing, which resonates at its "
                         "structural frequencies" if _finite(con) else
                         "the consistent wing has no such feature"), where=where))
-    sys = {m: ae.state_space(58.0, 1000.0, damping=True, **kw) for m, kw in models.items()}
+    sys = {m: ae.state_space(V, h, damping=True, **kw) for m, kw in models.items()}
     v = {m: _verdict_text(s) for m, s in sys.items()}
     rows.append(_claim(
-        "ae.damped_stable", sec, "the damped wing is stable at 58 m/s, 1000 m", "Sec. 5.3, 6.3, "
-        "6.4", "stable at all input frequencies", v["published"][0], v["consistent"][0],
-        v["published"][1], v["consistent"][1],
-        cause="a Bode plot cannot show instability: the 59-60 Hz 'stable peak' is an unstable "
+        "ae.damped_stable", sec, f"the damped wing is stable at {V:g} m/s, {h:g} m",
+        "Sec. 5.3, 6.3, 6.4", "stable at all input frequencies", v["published"][0],
+        v["consistent"][0], v["published"][1], v["consistent"][1],
+        cause=f"a Bode plot cannot show instability: the {_q('bode_damped_peak_alpha')}-"
+              f"{_q('bode_damped_peak_dc')} Hz 'stable peak' is an unstable "
               "pole of the published variant",
         consistent="quasi-steady like the dissertation: the 3/4-chord pitch-rate term gives "
                    "negative pitch damping", where=where))
     rows.append(_claim(
-        "ae.damped_stable_am", sec, "the damped wing is stable at 58 m/s (consistent model "
+        "ae.damped_stable_am", sec, f"the damped wing is stable at {V:g} m/s (consistent model "
         "with apparent mass)", "Sec. 5.3, 6.4", "stable at all input frequencies",
         v["published"][0], v["consistent_am"][0], v["published"][1], v["consistent_am"][1],
         cause="as above: the published variant is unstable",
@@ -887,9 +913,11 @@ def _boundaries():
     from vcwing import aeroelastic as ae
 
     m = _ae_models()
-    return {"published": ae.stability_boundary(V_range=(1.0, 300.0), **m["published"]),
-            "consistent": ae.stability_boundary(V_range=(1.0, 3000.0), **m["consistent"]),
-            "consistent_am": ae.stability_boundary(V_range=(1.0, 3000.0),
+    h = _approach()[1]
+    return {"published": ae.stability_boundary(h=h, V_range=(1.0, 300.0), **m["published"]),
+            "consistent": ae.stability_boundary(h=h, V_range=(1.0, 3000.0),
+                                                **m["consistent"]),
+            "consistent_am": ae.stability_boundary(h=h, V_range=(1.0, 3000.0),
                                                    **m["consistent_am"])}
 
 
@@ -909,11 +937,11 @@ def _boundary_text(sb):
     return "; ".join(parts)
 
 
-def _stable_at(model, V):
-    """Asymptotic stability of an aeroelastic model at speed V [m/s], h = 1000 m."""
+def _stable_at(model, V, h):
+    """Asymptotic stability of an aeroelastic model at speed V [m/s], altitude h [m]."""
     from vcwing import aeroelastic as ae
 
-    return ae.is_stable(ae.state_space(V, 1000.0, damping=True, **_ae_models()[model]))
+    return ae.is_stable(ae.state_space(V, h, damping=True, **_ae_models()[model]))
 
 
 RECOMMENDATIONS = (
@@ -930,7 +958,7 @@ RECOMMENDATIONS = (
      "aileron-span plateau and optimized B-spline laws (Sec. 5.2.5); row future.plateau"),
     ("Compare the actuation energy of ailerons and variable camber", False, "not done"),
     ("Find a practical morphing-wing implementation", False, "out of scope"),
-    ("(Sec. 4.1.2) 66 or more spanwise panels for the greatest accuracy", True,
+    ("(Sec. 4.1.2) a finer spanwise lattice for the greatest accuracy", True,
      "refined lattice; row future.refined_lattice"),
 )
 
@@ -960,8 +988,8 @@ def rows_future_work():
             consistent=f"{con:.2f} Hz with piecewise-constant strip properties",
             where=W_WING))
     sb = _boundaries()
-    V_app = float(_t41()["V"])
-    ok = {k: _stable_at(k, V_app) for k in sb}
+    V_app, h_app = _approach()
+    ok = {k: _stable_at(k, V_app, h_app) for k in sb}
     rows.append(_claim(
         "future.boundary", sec, "no aeroelastic instability at the approach speed "
         "(quasi-steady model)", "Sec. 3.3, 6.1; speed sweep asked for in Sec. 6.5",
@@ -976,7 +1004,7 @@ def rows_future_work():
         "instabilities will not be present at approach", _boundary_text(sb["published"]),
         _boundary_text(sb["consistent_am"]), ok["published"], ok["consistent_am"],
         cause="the published variant flutters at a few per cent of the approach speed",
-        consistent=f"boundaries far above V_MO = {ae.vmo_tas(1000.0):.0f} m/s TAS (assumed)",
+        consistent=f"boundaries far above V_MO = {ae.vmo_tas(h_app):.0f} m/s TAS (assumed)",
         where=W_FLUTTER))
     # better camber distribution: the aileron-span plateau of Sec. 5.2.2 / 6.5
     gain, txt = {}, {}
@@ -1005,23 +1033,33 @@ def rows_future_work():
         where=W_ROLL))
     # refined lattice: 66 spanwise panels per wing (Sec. 4.1.2)
     lim = published_value("Q|discretization_error")
+    n_base, n_fine = (published_value(f"Q|{k}") for k in ("span_panels",
+                                                          "span_panels_converged"))
     ch, txt = {}, {}
     for m, form in (("dissertation", "printed"), ("consistent", "standard")):
         base = _derivatives(m)[0]
-        fine = vlm.derivatives(citation.citation_v(span_factor=66 / 21, camber_form=form),
+        fine = vlm.derivatives(citation.citation_v(span_factor=n_fine / n_base,
+                                                   camber_form=form),
                                _model_state(m)[1])
+        st = fine.attrs["solution"].strips
+        counts = {"base": int(((base.attrs["solution"].strips["surface"] == "wing")
+                               & (base.attrs["solution"].strips["side"] >= 0)).sum()),
+                  "fine": int(((st["surface"] == "wing") & (st["side"] >= 0)).sum())}
         ch[m] = {c: _pct(float(fine.loc[c, i]) / float(base.loc[c, i]) - 1)
                  for c, i in (("CL", "alpha"), ("Cm", "alpha"), ("Cl", "delta_a"))}
         txt[m] = ", ".join(f"{k}: {v:+.1f} %" for k, v in ch[m].items())
     ok = {m: bool(max(abs(v) for v in ch[m].values()) <= lim) for m in ch}
     rows.append(_claim(
-        "future.refined_lattice", sec, "21 spanwise panels are accurate enough (change of "
-        f"derivatives at 66 panels within the {lim:g} % discretization error)",
-        "Sec. 4.1.2, 6.2", "21 x 10 panels sufficiently accurate", txt["dissertation"],
+        "future.refined_lattice", sec, f"{counts['base']} spanwise panels per wing are "
+        f"accurate enough (change of the derivatives at {counts['fine']} panels within the "
+        f"{lim:g} % discretization error)",
+        "Sec. 4.1.2, 6.2", f"{n_base:g} x {_q('chord_panels')} panels sufficiently accurate",
+        txt["dissertation"],
         txt["consistent"], ok["dissertation"], ok["consistent"],
         cause="the pitching moment (the tail sits in the wing's wake) is not converged at "
-              "21 spanwise panels",
-        consistent="our lattice with 66 instead of 21 spanwise panels per wing",
+              f"{counts['base']} spanwise panels",
+        consistent=f"our lattice with {counts['fine']} instead of {counts['base']} spanwise "
+                   "panels per wing",
         where=W_VLM))
     return rows
 
@@ -1077,30 +1115,38 @@ def summary(card: pd.DataFrame) -> pd.DataFrame:
 
 
 CONCLUSIONS = (
-    # (conclusion of Sec. 6.2-6.4, scorecard keys whose consistent_agrees decides it)
-    ("Trim at a high angle of attack, alpha = 10.39 deg, delta_e = -10.48 deg (Sec. 6.2)",
-     ("trim.alpha", "trim.delta_e")),
-    ("delta_k in -4.25..2.25 keeps the maximum camber within 6 %c (Sec. 3.2.2, 6.1)",
-     ("camber.limit_225",)),
-    ("The static bending deflection of the discrete beam is verified to 3.6 % (Sec. 6.2)",
-     ("struct.static_tip_error",)),
-    ("The wing's first modes, about 8 Hz (bending) and 5 Hz (torsion), lie in 4-20 Hz "
-     "(Sec. 6.3, 6.4)", ("struct.wing_modes_in_range",)),
-    ("Variable camber is 44 % less effective in roll than ailerons (Sec. 6.3, 6.4)",
-     ("roll.effectiveness_deficit",)),
+    # (conclusion of Sec. 6.2-6.4 with {quoted_id} placeholders, scorecard keys deciding it)
+    ("Trim at a high angle of attack, alpha = {trim_alpha_deg} deg, delta_e = "
+     "{trim_delta_e_deg} deg (Sec. 6.2)", ("trim.alpha", "trim.delta_e")),
+    ("delta_k in {delta_k_min}..{delta_k_max} keeps the maximum camber within "
+     "{camber_limit} %c (Sec. 3.2.2, 6.1)", ("camber.limit_225",)),
+    ("The static bending deflection of the discrete beam is verified to "
+     "{beam_static_tip_error} % (Sec. 6.2)", ("struct.static_tip_error",)),
+    ("The wing's first modes, {wing_bending_freq} Hz (bending) and {wing_torsion_freq} Hz "
+     "(torsion), lie in {freq_range_lo}-{freq_range_hi} Hz (Sec. 6.3, 6.4)",
+     ("struct.wing_modes_in_range",)),
+    ("Variable camber is {roll_effectiveness_deficit} % less effective in roll than ailerons "
+     "(Sec. 6.3, 6.4)", ("roll.effectiveness_deficit",)),
     ("Variable camber is less effective in roll than ailerons (qualitative, Sec. 6.4)",
      ("roll.less_effective",)),
-    ("Yaw and side-force coupling about 40 % less than the ailerons' (Sec. 6.3)",
-     ("roll.coupling_deficit_Cn", "roll.coupling_deficit_CY")),
+    ("Yaw and side-force coupling about {yaw_sideforce_coupling_deficit} % less than the "
+     "ailerons' (Sec. 6.3)", ("roll.coupling_deficit_Cn", "roll.coupling_deficit_CY")),
     ("The variable camber lift distribution is smooth (Sec. 6.3, 6.4)", ("roll.smooth",)),
     ("The linear spanwise law limits the camber effectiveness (Sec. 6.3, 6.4)",
      ("future.plateau",)),
-    ("The damped system is stable at 58 m/s (Sec. 5.3, 6.3, 6.4)", ("ae.damped_stable",)),
-    ("The damped system is stable at 58 m/s, with apparent-mass terms", ("ae.damped_stable_am",)),
+    ("The damped system is stable at {V_approach} m/s (Sec. 5.3, 6.3, 6.4)",
+     ("ae.damped_stable",)),
+    ("The damped system is stable at {V_approach} m/s, with apparent-mass terms",
+     ("ae.damped_stable_am",)),
     ("No aeroelastic instability at approach speed (Sec. 3.3, 6.1)", ("future.boundary",)),
     ("No aeroelastic instability at approach speed, with apparent-mass terms",
      ("future.boundary_am",)),
 )
+
+
+class _Quoted(dict):
+    def __missing__(self, key):
+        return _q(key)
 
 
 def conclusions(card: pd.DataFrame | None = None) -> pd.DataFrame:
@@ -1115,7 +1161,7 @@ def conclusions(card: pd.DataFrame | None = None) -> pd.DataFrame:
         if missing:
             raise ValueError(f"conclusion {text!r} needs scorecard rows {missing}")
         r = by.loc[list(keys)]
-        out.append({"conclusion": text,
+        out.append({"conclusion": text.format_map(_Quoted()),
                     "dissertation's choices": bool((r["status"] == "reproduced").all()),
                     "consistent model": bool((r["consistent_agrees"] == True).all()),  # noqa: E712
                     "evidence": "; ".join(f"{k}: {_fmt(v)}" for k, v in
