@@ -131,7 +131,8 @@ FEATURES = [
     ("delta_c", "theta", "trough", False, "bode_undamped_trough_dc_1", 1.0),
     ("delta_c", "w", "trough", False, "bode_undamped_trough_dc_2", 1.0),
     ("alpha", "w", "peak", True, "bode_damped_peak_alpha", 1.1),  # 57.95 vs 59
-    ("delta_c", "theta", "peak", True, "bode_damped_peak_dc", 1.5),  # 58.6 (w: 61.1) vs 60
+    ("delta_c", "theta", "peak", True, "bode_damped_peak_dc", 1.5),  # 58.6 vs 60
+    ("delta_c", "w", "peak", True, "bode_damped_peak_dc", 1.2),  # 61.1 vs 60
     ("delta_c", "theta", "trough", True, "bode_damped_trough_dc_1", 1.0),
     ("delta_c", "w", "trough", True, "bode_damped_trough_dc_2", 1.0),
 ]
@@ -278,3 +279,53 @@ def test_slider_data_shapes(pub_aero, pub_struct):
     assert sd.eigenvalues.shape == (2, 4)
     assert sd.magnitude_db.shape == (2, 2, 2, 50)
     assert np.all(np.isfinite(sd.magnitude_db))
+
+
+@pytest.fixture(scope="module")
+def our_aero():
+    return ae.vcwing_aero()
+
+
+def test_vcwing_inputs_against_tables_5_3_and_5_4(our_aero, pub_aero):
+    """Our VLM strips vs Table 5.3 (outboard of the fuselage junction, y > 3 m, within 5 %;
+    inboard, where the fuselage model differs, within 12 %) and the elastic axis on y_W
+    vs Table 5.4's a and r (within 1 %: our planform puts c = c_ref at y = 3.71 m)."""
+    t53 = ae.table_5_3(our_aero)
+    out = t53.y > 3.0
+    assert np.all(t53.diff_pct[out].abs() < 5.0)
+    assert np.all(t53.diff_pct[~out].abs() < 12.0)
+    assert our_aero.a == pytest.approx(pub_aero.a, rel=0.01)
+    assert our_aero.r == pytest.approx(pub_aero.r, rel=0.01)
+    assert our_aero.a + our_aero.r == pytest.approx(our_aero.c_ref / 2, rel=1e-9)
+    # whole-aircraft camber lift vanishes by antisymmetry; the right wing's does not
+    assert abs(our_aero.CL_delta_c_aircraft) < 1e-9
+    assert our_aero.CL_delta_c > 0
+    # strip lift: sum of c dy cl_alpha over both wings ~ aircraft CL_alpha S (tail excluded)
+    wing = 2 * np.sum(our_aero.chord * our_aero.width * our_aero.cl_alpha) / our_aero.S_w
+    assert 0.8 * our_aero.CL_alpha < wing < 1.05 * our_aero.CL_alpha
+
+
+def test_defaults_use_vcwing_inputs(our_aero):
+    for v in ae.VARIANTS:
+        sys = ae.state_space(V_APPROACH, variant=v)
+        assert sys.nstates == 4 and sys.ninputs == 2 and sys.noutputs == 2
+    st = structure.wing_matrices("consistent")
+    ev = ae.eigenvalues(ae.system_matrices(1e-9, variant="consistent")[0])
+    np.testing.assert_allclose(np.sort(np.abs(ev.imag))[::2] / (2 * np.pi),
+                               np.sort(st.natural_frequencies()), rtol=1e-7)
+
+
+def test_consistent_stability_at_approach(our_aero):
+    """Quasi-steady strip theory has negative pitch damping (torsion mode slightly
+    unstable); with the non-circulatory terms the wing is asymptotically stable."""
+    st = structure.wing_matrices("consistent")
+    qs = ae.modal_table(ae.state_space(V_APPROACH, aero=our_aero, structure=st))
+    am = ae.modal_table(ae.state_space(V_APPROACH, aero=our_aero, structure=st,
+                                       apparent_mass=True))
+    torsion_qs = qs.loc[qs.f_d.idxmax()]
+    assert torsion_qs.real > 0 and abs(torsion_qs.zeta) < 0.05
+    assert am.stable.all()
+    sb = ae.stability_boundary("consistent", aero=our_aero, structure=st, apparent_mass=True,
+                               V_range=(1.0, 3000.0))
+    assert not sb.unstable_at_min
+    assert sb.flutter_speed > 3 * ae.vmo_tas(H)

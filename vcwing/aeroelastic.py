@@ -46,19 +46,35 @@ Variants (keyword ``variant``)
     only choice that gives the published damped peak near 59-60 Hz.
 ``"consistent"`` -- dimensionally consistent strip theory: strip i carries its own dynamic
     pressure x chord x width, L_i = q c_i dy_i cl_alpha,i alpha_i; the generalized forces
-    are mode weighted, Q_w = sum_i L_i W_i, Q_theta = sum_i (a_i L_i + q c_i^2 dy_i cm_i) H_i
-    (virtual work, Eq 3.23, per strip); a_i, r_i per strip from the strip's own chord and
-    elastic axis; the rigid-aircraft alpha enters every strip (no separate aircraft lift);
-    the camber input uses each strip's d cl/d delta_c and d cm_ac/d delta_c; strip
-    cl_alpha from our VLM; structure ``wing_matrices("consistent")``.
+    are mode weighted, Q_w = sum_i L_i W_i, Q_theta = sum_i (a_i L_i + M_c/4,i) H_i
+    (virtual work, Eq 3.23, per strip), with M_c/4,i = q c_i^2 dy_i cm_alpha,i alpha_i the
+    strip's own moment about its quarter chord; a_i, r_i per strip (elastic axis at the
+    chord fraction of Table 5.4's a, r on c_ref); the rigid-aircraft alpha enters every
+    strip (no separate aircraft lift); the camber input uses each strip's d cl/d delta_c
+    and d cm_c/4/d delta_c; strip slopes from our VLM; structure
+    ``wing_matrices("consistent")``.
 
-Every variant is quasi-steady (no wake lag, no apparent mass), like the dissertation.
+Every variant is quasi-steady (no wake lag, no apparent mass), like the dissertation.  The
+quasi-steady pitch-rate term r theta'/V of Eq 3.24c gives *negative* aerodynamic pitch
+damping whenever the elastic axis lies ahead of the 3/4 chord (a + r = c/2, r > 0): alone,
+it destabilizes the torsion mode at every speed.  ``apparent_mass=True`` (consistent
+variant only; an extension) adds the non-circulatory terms of thin-airfoil theory
+(Theodorsen with C(k) = 1): apparent mass and the pitch-rate moment
+-pi rho b^3 (1/2 - a_h) V theta' that restores positive pitch damping.
+
+Stability is judged from the eigenvalues (:func:`modal_table`, :func:`verdict`), never from
+a finite Bode peak: the "damped, stable" published system at 58 m/s has an eigenvalue pair
+with Re = +38.6 1/s (Sec. 5.3 of the notebook).  :func:`stability_boundary` brackets
+divergence (det(K_s - K_aero) = 0) and flutter (largest real part of the oscillatory
+eigenvalues through 0) with scipy.optimize.brentq.
 
 Inputs are explicit: :class:`AeroInputs` (strip and wing aerodynamics) and any object with
 attributes ``M, I_theta, S, k_w, k_theta`` (``vcwing.structure.GeneralizedMatrices``).
 Named input choices: ``aero="published"`` (Tables 5.3, 5.4, B.1, C.1 via ``vcwing.data``)
-or ``aero="vcwing"`` (our VLM and sections), ``structure="published"`` (Table 5.1 wing
-column) or ``structure="vcwing"`` (``vcwing.structure.wing_matrices``).
+or ``aero="vcwing"`` (default: our VLM at the Table 4.1 state, :func:`vcwing_aero`),
+``structure="published"`` (Table 5.1 wing column) or ``structure="vcwing"`` (default:
+``vcwing.structure.wing_matrices("dissertation")`` for printed/published,
+``("consistent")`` for consistent).
 """
 
 from __future__ import annotations
@@ -174,19 +190,6 @@ def mode_shapes(y, semispan):
     return structure.bending_mode(y, semispan), structure.torsion_mode(y, semispan)
 
 
-def _param(table_id, *names):
-    """Value of the first of ``names`` found in parameter table ``table_id``."""
-    from vcwing import data
-
-    df = data.table(table_id)
-    for n in names:
-        hit = df[df["parameter"] == n]
-        if not hit.empty:
-            return float(hit["value"].iloc[0])
-    raise ValueError(f"table {table_id} has none of the parameters {names}; valid: "
-                     f"{', '.join(df['parameter'])}")
-
-
 @lru_cache(maxsize=None)
 def published_aero() -> AeroInputs:
     """The published aerodynamic inputs: strip slopes of Table 5.3 at the Table B.1 strip
@@ -196,13 +199,11 @@ def published_aero() -> AeroInputs:
     from vcwing import data
 
     t53, b1 = data.table("5.3"), data.table("B.1")
+    p54, pc1 = (lambda n: data.parameter("5.4", n)), (lambda n: data.parameter("C.1", n))
     return AeroInputs(
-        y=b1["y"].to_numpy(), cl_alpha=t53["CL_alpha"].to_numpy(),
-        a=_param("5.4", "a"), r=_param("5.4", "r"),
-        CL_alpha=_param("5.4", "CL_alpha"), Cm_alpha=_param("5.4", "Cm_alpha"),
-        CL_delta_c=_param("5.4", "CL_dc", "CL_delta_c"),
-        S_w=_param("C.1", "Sw", "S_w"), c_ref=_param("C.1", "cw", "c_w", "MAC"),
-        semispan=_param("C.1", "bw", "b_w", "b") / 2.0,
+        y=b1["y"].to_numpy(), cl_alpha=t53["CL_alpha"].to_numpy(), a=p54("a"), r=p54("r"),
+        CL_alpha=p54("CL_alpha"), Cm_alpha=p54("Cm_alpha"), CL_delta_c=p54("CL_dc"),
+        S_w=pc1("S_w"), c_ref=pc1("c_w"), semispan=pc1("b_w") / 2.0,
         source="published: Tables 5.3, 5.4, B.1, C.1")
 
 
