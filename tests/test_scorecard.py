@@ -162,7 +162,7 @@ def test_conclusions_follow_from_rows(card):
 
 def test_styled_renders(card):
     html = sc.styled(card.head(5)).to_html()
-    assert "<table" in html and "reproduced" in html
+    assert 'class="scorecard"' in html and "reproduced" in html
 
 
 @pytest.mark.parametrize("bad", ["X|1", "T5.1|nope|beam", "Q"])

@@ -1184,16 +1184,33 @@ _COLOURS = {"reproduced": "#d8f0d8", "differs, cause explained": "#fff2cc",
             "differs, cause open": "#f8d7c8", "not reproducible": "#e4e4e4"}
 
 
+_LABELS = {"ours_dissertation": "ours (dissertation's choices)",
+           "ours_consistent": "ours (consistent model)", "consistent": "consistent model",
+           "consistent_agrees": "holds in the consistent model"}
+
+
 def styled(card: pd.DataFrame, *, columns=("item", "source", "unit", "published",
                                            "ours_dissertation", "ours_consistent",
                                            "difference", "tolerance", "status", "cause",
                                            "where")):
-    """A pandas Styler of ``card`` grouped by section (a MultiIndex section / key), numbers
-    to 4 significant digits, the status cell coloured."""
-    df = card.set_index(["section", "key"])[list(columns)]
-    st = df.style.format(_fmt, subset=[c for c in ("published", "ours_dissertation",
-                                                   "ours_consistent", "difference",
-                                                   "tolerance") if c in columns])
-    if "status" in columns:
-        st = st.map(lambda s: f"background-color: {_COLOURS.get(s, '')}", subset=["status"])
-    return st.set_properties(**{"text-align": "left", "font-size": "0.85em"})
+    """A pandas Styler of ``card``: grouped by section (row index section / item) when it
+    holds several sections, a plain table otherwise; numbers to 4 significant digits, the
+    status cell coloured, readable column labels; the HTML table has ``class="scorecard"``
+    (for the browser tests)."""
+    cols = list(columns)
+    grouped = card["section"].nunique() > 1
+    if grouped:
+        df = card.set_index(["section", "item"])[[c for c in cols if c != "item"]]
+        df.index.names = [None, None]
+    else:
+        df = card[cols].reset_index(drop=True)
+    num = [c for c in ("published", "ours_dissertation", "ours_consistent", "difference",
+                       "tolerance") if c in df.columns]
+    st = df.style.format(_fmt, subset=num)
+    if "status" in df.columns:
+        st = st.map(lambda v: f"background-color: {_COLOURS.get(v, '')}", subset=["status"])
+    st = st.format_index(lambda c: _LABELS.get(c, c), axis=1)
+    if not grouped:
+        st = st.hide(axis="index")
+    return (st.set_properties(**{"text-align": "left", "font-size": "0.85em"})
+            .set_table_attributes('class="scorecard"'))
