@@ -80,7 +80,7 @@ def _limits(P, item):
     return (P(item, "min"), P(item, "max"))
 
 
-def _fin_partitions(P, rudder):
+def _fin_partitions(P, rudder, split=True):
     """The fin as two partitions split at the height of the horizontal tail's root chord
     (Figure A.1: the tail is mounted on the fin), so that a spanwise panel edge of the fin
     coincides with the tail's root vortex lines instead of a collocation point lying
@@ -92,7 +92,7 @@ def _fin_partitions(P, rudder):
     z_split = P("htail", "apex_z") - P("vtail", "apex_z")
     common = dict(sweep=P("vtail", "sweep_qc"), sweep_chord=0.25, dihedral=math.pi / 2,
                   n_chord=P.count("vtail", "n_chord"), controls=(rudder,))
-    if not 0.0 < z_split < span:
+    if not split or not 0.0 < z_split < span:
         return (Partition(span=span, taper=taper, n_span=n, **common),)
     eta = z_split / span
     n1 = int(np.clip(round(n * eta), 1, n - 1))
@@ -103,7 +103,8 @@ def _fin_partitions(P, rudder):
 
 def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0,
                fuselage: bool | str = False, engine: bool = True, tails: bool = True,
-               camber: bool = True, camber_form: str = "standard") -> Aircraft:
+               camber: bool = True, camber_form: str = "standard",
+               fin_split: bool = True) -> Aircraft:
     """The Citation V lattice of Appendix A.
 
     Parameters
@@ -124,6 +125,9 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     camber : NACA 230 mean line on the wing (False: flat plate wing).
     camber_form : "standard" (Abbott & von Doenhoff) or "printed" (Eq 3.4 as printed);
         see :mod:`vcwing.camber`.
+    fin_split : split the fin at the horizontal tail's root height (default); False gives
+        the single fin partition of Figure A.1 (11 equal panels), whose third row of
+        collocation points lies 2.5 mm from the tail's root vortex lines.
     """
     path = Path(path) if path is not None else GEOMETRY_FILE
     P = _Params(_read(str(path)), path)
@@ -169,7 +173,7 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
         rudder = ControlSurface("rudder", "delta_r", P("rudder", "chord_fraction"),
                                 gain=-1.0, limits=_limits(P, "rudder"))
         surfaces.append(Surface("vtail", P.point("vtail"), P("vtail", "root_chord"),
-                                _fin_partitions(P, rudder), mirrored=False))
+                                _fin_partitions(P, rudder, fin_split), mirrored=False))
     fus = {False: (), None: (), "none": (), True: ("h", "v"), "both": ("h", "v"),
            "horizontal": ("h",), "vertical": ("v",)}
     if fuselage not in fus:
