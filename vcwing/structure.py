@@ -492,7 +492,8 @@ def beam_matrices(preset="dissertation", *, mass_per_length=None, **overrides):
     129.8 kg/m would give 138 or 259 (see :func:`vcwing.beam.table_4_4_checks`).  For the
     ``"consistent"`` preset the uniform distributions are lumped into strips of the Table
     B.1 widths (m_i = mu b_i, ...), so lumping is the only change besides quadrature and
-    (H')^2.
+    (H')^2.  S comes from Table 4.4's Sea as printed (m^3; read as kg m per metre of
+    span) in both presets, like the wing's (module docstring).
     """
     from vcwing import beam
 
