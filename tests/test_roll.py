@@ -137,7 +137,7 @@ def test_quadratic_response_is_exact_for_quadratics():
         def __init__(self, x):
             self.CL = 0.3 + g @ x + 0.5 * x @ H @ x
             self.CD = x @ x
-            self.CY = self.Cl = self.Cm = self.Cn = 0.0
+            self.CY = self.Cl = self.Cm = self.Cn = self.CD_trefftz = 0.0
 
     resp = cd.fit_quadratic_response(R, n, h=0.7)
     x = rng.normal(size=n)
@@ -152,3 +152,105 @@ def test_antisymmetric_limit():
     # sampled) 2.2345 (Sec. 3.2.2, reading notes: 6 %c is delta_c = 2.234)
     assert cd.antisymmetric_limit("published") == pytest.approx(2.25)
     assert cd.antisymmetric_limit("exact") == pytest.approx(2.2345, abs=5e-4)
+
+
+# ----------------------------------------------------------------- with the VLM
+@pytest.fixture(scope="module")
+def cit():
+    import vcwing
+    from vcwing import data, vlm
+
+    t41 = data.table("4.1").set_index("parameter")["value"]
+    ac = vcwing.citation_v()
+    st = vlm.FlightState(alpha=np.radians(t41["alpha_deg"]), V=t41["V"], h=t41["h"],
+                         delta_e=np.radians(t41["delta_e_deg"]))
+    return ac, st
+
+
+def test_cached_solver_matches_vlm_solve(cit):
+    from dataclasses import replace
+
+    from vcwing import vlm, vlm_cache
+
+    ac, st = cit
+    s = vlm_cache.solver(ac, st)
+    for state in (replace(st, delta_a=0.15, p=0.05), replace(st, delta_c=-1.3)):
+        a, b = s.solve(state), vlm.solve(ac, state)
+        for k in vlm.COEFFICIENTS + ("CD_trefftz",):
+            assert getattr(a, k) == pytest.approx(getattr(b, k), rel=1e-10, abs=1e-14)
+        np.testing.assert_allclose(a.strips["cl"], b.strips["cl"], rtol=1e-10, atol=1e-13)
+    with pytest.raises(ValueError, match="alpha"):
+        s.solve(replace(st, alpha=0.1))
+
+
+def test_cl_odd_and_longitudinal_even_in_delta_c(cit):
+    # mirror symmetry of the aircraft: Cl, Cn, CY odd and CL, CD, Cm even in delta_c, for
+    # Eq 3.10 and for any antisymmetric law (round-off tolerance)
+    from vcwing import camber_design as cd
+
+    ac, st = cit
+    b0, bf, semi = cd.actuation_stations(ac)
+    for law in (None, cd.aileron_span_law(4.75, 7.34, semi, b0=b0)):
+        p = roll.solve_control(ac, st, "camber", 1.7, law=law)
+        m = roll.solve_control(ac, st, "camber", -1.7, law=law)
+        for k in ("Cl", "Cn", "CY"):
+            assert getattr(p, k) == pytest.approx(-getattr(m, k), rel=1e-9, abs=1e-15)
+        for k in ("CL", "CD", "Cm", "CD_trefftz"):
+            assert getattr(p, k) == pytest.approx(getattr(m, k), rel=1e-9)
+        assert abs(p.Cl) > 1e-3
+
+
+def test_roll_damping_matches_exact_linearization(cit):
+    from vcwing import vlm
+
+    ac, st = cit
+    exact = vlm.derivatives(ac, st).loc["Cl", "p"]
+    assert exact < 0
+    assert roll.roll_damping(ac, st) == pytest.approx(exact, rel=1e-6)
+
+
+def test_camber_roll_moment_reproduces_published_ratio(cit):
+    # Sec. 5.2.2: camber at delta_c = 2.25 gives (1 - 0.44) of the aileron's rolling moment
+    # at 11 deg; with the dissertation's own (Tornado) Cl_da of Table 4.3 that is the
+    # implied camber rolling moment.  Ours agrees within 3 % (the aileron of our lattice is
+    # stronger than Tornado's, which is why our ratio is lower: see the notebook).
+    from vcwing import data
+
+    ac, st = cit
+    da6, dc6 = roll.equivalent_deflections()
+    q = data.quoted("roll_effectiveness_deficit").value / 100
+    cl_da_tornado = data.table("4.3").set_index("derivative").loc["Cl_da", "tornado"]
+    implied = (1 - q) * abs(cl_da_tornado) * da6
+    ours = abs(roll.solve_control(ac, st, "camber", dc6).Cl - roll.solve(ac, st).Cl)
+    assert ours == pytest.approx(implied, rel=0.03)
+
+
+def test_optimizer_respects_camber_limit_at_every_strip(cit):
+    ac, st = cit
+    design = cd.spline_design(ac, st, n_coeffs=5)
+    lim = cd.antisymmetric_limit("published")
+    best = cd.optimize_max_roll(design)
+    assert best.success
+    assert np.max(np.abs(best.delta_k)) <= lim + 1e-12
+    y = np.linspace(0, design.semispan, 400)
+    assert np.max(np.abs(best.law.delta_k(y, lim))) <= lim * (1 + 1e-12)
+    # model verified by the full solve; Eq 3.10 lies in the spline space -> optimum >= it
+    assert best.coefficients["Cl"] == pytest.approx(best.predicted["Cl"], rel=1e-4)
+    lin = roll.solve_control(ac, st, "camber", lim)
+    assert abs(best.coefficients["Cl"]) >= abs(lin.Cl) * 0.999
+    # least induced drag at the linear law's rolling moment: no worse than the linear law
+    low = cd.optimize_min_drag(design, lin.Cl)
+    assert np.max(np.abs(low.delta_k)) <= lim + 1e-12
+    assert low.coefficients["Cl"] == pytest.approx(lin.Cl, rel=1e-4)
+    assert low.coefficients["CD_trefftz"] <= lin.CD_trefftz + 1e-7
+
+
+def test_equal_roll_comparison_matches_target(cit):
+    ac, st = cit
+    target = roll.solve_control(ac, st, "camber", 1.0).Cl
+    tab = roll.equal_roll_comparison(ac, st, target, {"aileron": ("aileron", None),
+                                                      "camber": ("camber", None)})
+    np.testing.assert_allclose(tab["Cl"], target, rtol=1e-6)
+    assert tab.loc["camber", "setting"] == pytest.approx(1.0, rel=1e-6)
+    # the aileron's added load has the larger strip-to-strip step (its edges)
+    assert tab.loc["aileron", "max_jump"] > tab.loc["camber", "max_jump"]
