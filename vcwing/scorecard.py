@@ -195,13 +195,22 @@ def _approach():
 
 
 # ============================================================================ shared solves
+#: options of :func:`vcwing.citation.citation_v` per model: the dissertation's Tornado
+#: model (Sec. 3.2.1, Appendix A: both fuselage plates, the fin as one partition, Eq 3.4
+#: as printed) and the book's default lattice (no fuselage plates, fin split at the tail
+#: root, standard NACA mean line; see Sec. 4.1)
+AIRCRAFT_OPTIONS = {
+    "dissertation": dict(camber_form="printed", fuselage="both", fin_split=False),
+    "consistent": dict(camber_form="standard"),
+}
+
+
 @lru_cache(maxsize=None)
-def _aircraft(form="standard"):
-    """Citation V lattice with the NACA 230 mean line in ``form`` ("printed" = Eq 3.4 as
-    printed, the dissertation's choice; "standard" = Abbott & von Doenhoff)."""
+def _aircraft(model="consistent", span_factor=1.0):
+    """Citation V lattice of ``model`` (:data:`AIRCRAFT_OPTIONS`)."""
     from vcwing import citation
 
-    return citation.citation_v(camber_form=form)
+    return citation.citation_v(span_factor=span_factor, **AIRCRAFT_OPTIONS[model])
 
 
 def _t41():
@@ -216,7 +225,7 @@ def _trim_vlm():
     from vcwing import trim
 
     t = _t41()
-    return trim.level_flight(_aircraft("standard"), float(t["m"]), float(t["V"]),
+    return trim.level_flight(_aircraft("consistent"), float(t["m"]), float(t["V"]),
                              float(t["h"]))
 
 
@@ -226,8 +235,8 @@ def _model_state(model):
     from vcwing import aeroelastic
 
     if model == "dissertation":
-        return _aircraft("printed"), aeroelastic.approach_state()
-    return _aircraft("standard"), _trim_vlm().state
+        return _aircraft("dissertation"), aeroelastic.approach_state()
+    return _aircraft("consistent"), _trim_vlm().state
 
 
 @lru_cache(maxsize=None)
@@ -382,9 +391,9 @@ def rows_trim():
              consistent="same inputs (manufacturer data)", where=where),
         _num("trim.cg_mac", sec, "centre of gravity behind the MAC leading edge",
              "Appendix D (Table D.1)", "%c", "Q|cg_mac_fraction",
-             _pct((_aircraft("standard").cg[0] - data.parameter("C.1", "x_mac_w"))
+             _pct((_aircraft("consistent").cg[0] - data.parameter("C.1", "x_mac_w"))
                   / data.parameter("C.1", "c_w")),
-             _pct((_aircraft("standard").cg[0] - data.parameter("C.1", "x_mac_w"))
+             _pct((_aircraft("consistent").cg[0] - data.parameter("C.1", "x_mac_w"))
                   / data.parameter("C.1", "c_w")), 0.05,
              consistent="same geometry (data/citation_v.csv, Table C.1)", where=W_TRIM),
         _num("trim.rho", sec, "air density at 1000 m", "Sec. 4.1", "kg/m^3", "Q|rho_1000m",
@@ -400,8 +409,35 @@ _T42 = {"CL_alpha": ("CL", "alpha"), "CL_de": ("CL", "delta_e"), "Cm_alpha": ("C
 _T43 = {"CY_beta": ("CY", "beta"), "CY_dr": ("CY", "delta_r"), "Cl_beta": ("Cl", "beta"),
         "Cl_da": ("Cl", "delta_a"), "Cl_dr": ("Cl", "delta_r"), "Cn_beta": ("Cn", "beta"),
         "Cn_da": ("Cn", "delta_a"), "Cn_dr": ("Cn", "delta_r")}
-_VLM_CAUSE = ("our lattice of the Citation V (assumed sweep, twist, tail and fuselage "
-              "panelling of data/citation_v.csv) is not the dissertation's Tornado model")
+
+
+#: why our lattice differs from Tornado, per derivative (the analysis of Sec. 4.1 of the
+#: book, notebooks/parts/04_1_aerodynamics.md)
+_AERO_CAUSES = {
+    "CL0": "set by the wing twist and tail incidence, which are not printed (linear twist "
+           "from 3.167 to -0.867 deg assumed)",
+    "Cm0": "set by the wing twist and tail incidence, which are not printed (linear twist "
+           "assumed)",
+    "CL_alpha": "Tornado's slope includes the lift of its horizontal fuselage plate",
+    "CL_de": "elevator chord 0.295 c on the tail geometry of Appendix A; both lattices give "
+             "about three times the published value",
+    "Cm_alpha": "the static margin depends on geometry the dissertation does not print "
+                "(leading-edge sweeps of wing and tail) and on the wake model",
+    "Cm_de": "tail arm and elevator geometry of Appendix A (tail sweep not printed)",
+    "CY_beta": "fin-tail junction (collocation points next to the tail's root vortices in a "
+               "one-partition fin) and the vertical fuselage plate",
+    "CY_dr": "rudder span not printed (whole fin assumed) and the fin-tail junction",
+    "Cl_beta": "wing dihedral and sweep and the tail dihedral add to the fin's rolling "
+               "moment; the unprinted sweeps set their size",
+    "Cl_da": "a sealed 0.32 c flap over the whole 4th partition; the aileron span is not "
+             "printed",
+    "Cl_dr": "rudder span not printed (whole fin assumed) and the fin-tail junction",
+    "Cn_beta": "the vertical fuselage plate's side force far ahead of the CG (a flat plate "
+               "is not a fuselage) against the fin, whose sidewash depends on the fin-tail "
+               "junction",
+    "Cn_da": "the lattice adds the aileron's induced drag to the tan(alpha) tilt of Eq E.11",
+    "Cn_dr": "rudder span not printed (whole fin assumed) and the fin-tail junction",
+}
 
 
 def _aero_value(model, name):
@@ -428,22 +464,20 @@ def rows_aerodynamics():
         for n in names:
             unit = str(t.loc[n, "unit"])
             dis, con = _aero_value("dissertation", n), _aero_value("consistent", n)
-            cause = _VLM_CAUSE
+            cause = _AERO_CAUSES[n]
             if np.sign(dis) != np.sign(float(t.loc[n, "tornado"])):
-                cause = ("opposite sign to Tornado's: " + _VLM_CAUSE + "; to be settled in "
-                         "Sec. 4.1 (fin and fuselage side-plate contributions)")
+                cause = "opposite sign to Tornado's: " + cause
             rows.append(_num(
                 f"aero.{n}", sec, f"{n} (dissertation's Tornado model)", f"Table {tid}",
-                unit, f"T{tid}|{n}|tornado", dis, con, 0.0, rtol=VLM_RTOL,
-                cause=cause, open_cause=True,
+                unit, f"T{tid}|{n}|tornado", dis, con, 0.0, rtol=VLM_RTOL, cause=cause,
                 consistent=f"{con:.4g} at our own trim", where=where))
             pub = float(t.loc[n, "published"])
             e_d, e_c = _pct(dis / pub - 1), _pct(con / pub - 1)
             rows.append(_num(
                 f"aero.{n}_error", sec, f"{n}: model error against the published "
                 "(manufacturer) data", f"Table {tid}", "%", f"T{tid}|{n}|error", e_d, e_c,
-                ERROR_TOL, cause=_VLM_CAUSE, open_cause=True,
-                consistent=f"{e_c:+.1f} % at our own trim", where=where))
+                ERROR_TOL, cause=cause, consistent=f"{e_c:+.1f} % at our own trim",
+                where=where))
     rows.append(_num(
         "aero.CD0", sec, "CD0 (manufacturer; no Tornado value)", "Table 4.2", "-",
         "T4.2|CD0|published", None, None, 0.0,
@@ -466,13 +500,13 @@ def rows_aerodynamics():
         rows.append(_num(
             f"aero.quoted_{qid}", sec, f"{what} against the published (manufacturer) data",
             "Sec. 4.1.3, 5.2, 6.2", "%", f"Q|{qid}", dis, con, ERROR_TOL,
-            cause=_VLM_CAUSE, open_cause=True, consistent=f"{con:+.1f} %", where=where))
+            cause=_AERO_CAUSES[name], consistent=f"{con:+.1f} %", where=where))
     dis = abs(err("dissertation", "CL_alpha", t42))
     con = abs(err("consistent", "CL_alpha", t42))
     rows.append(_num(
         "aero.CL_curve_error", sec, "|error| of the lift-curve slope against the published data",
-        "Sec. 4.1.3, 6.2", "%", "Q|CL_curve_error", dis, con, 0.5, cause=_VLM_CAUSE,
-        open_cause=True, consistent=f"{con:.1f} %", where=where))
+        "Sec. 4.1.3, 6.2", "%", "Q|CL_curve_error", dis, con, 0.5,
+        cause=_AERO_CAUSES["CL_alpha"], consistent=f"{con:.1f} %", where=where))
     nolift = ("the manufacturer's spanwise lift distribution of Figure 4.1 is only plotted, "
               "not tabulated: there is no published curve to integrate")
     for qid, what in (("lift_excess_total", "lift area above the published curve"),
@@ -839,35 +873,42 @@ def rows_aeroelastic():
     58 m/s (vcwing.aeroelastic): dissertation = the 'published' variant with the published
     inputs; consistent = the consistent variant with our VLM and structure."""
     from vcwing import aeroelastic as ae
-    from vcwing import data
+    from vcwing import data, vlm
 
     sec, where = "5.3 Aeroelastic wing", W_AE
     rows = []
     our = ae.vcwing_aero()
     t53 = ae.table_5_3(our)
-    for r in t53.itertuples():
+    ac_d, st_d = _model_state("dissertation")
+    dis53 = vlm.strip_lift_slopes(ac_d, st_d)["CL_alpha"].to_numpy()
+    for i, r in enumerate(t53.itertuples()):
         rows.append(_num(
             f"ae.t53_{int(r.strip)}", sec, f"strip {int(r.strip)} lift-curve slope "
             f"(y = {r.y:.2f} m)", "Table 5.3", "1/rad", f"T5.3|{int(r.strip)}|CL_alpha",
-            r.CL_alpha, r.CL_alpha, 0.0, rtol=VLM_RTOL, cause=_VLM_CAUSE, open_cause=True,
-            consistent="same strip slopes (Table 4.1 state)", where=where))
+            dis53[i], r.CL_alpha, 0.0, rtol=VLM_RTOL, open_cause=True,
+            cause="inboard strips: the planform of the inner partitions (Figure A.2, sweep "
+                  "not printed) and the wing-fuselage junction differ from Tornado's",
+            consistent="the book's default lattice at the Table 4.1 state (the inputs of "
+                       "the consistent variant)", where=where))
     t54 = ae.table_5_4(our).set_index("parameter")["ours"]
     pub54 = data.table("5.4").set_index("parameter")
     cdc_whole = float(t54["CL_delta_c (whole aircraft)"])
     cdc_half = float(t54["CL_delta_c (right wing on S_w)"])
     for name, dis, con, cause in (
             ("a", t54["a"], t54["a"], ""), ("r", t54["r"], t54["r"], ""),
-            ("CL_alpha", t54["CL_alpha"], t54["CL_alpha"], _VLM_CAUSE),
-            ("Cm_alpha", t54["Cm_alpha"], t54["Cm_alpha"], _VLM_CAUSE),
+            ("CL_alpha", _aero_value("dissertation", "CL_alpha"), t54["CL_alpha"],
+             _AERO_CAUSES["CL_alpha"]),
+            ("Cm_alpha", _aero_value("dissertation", "Cm_alpha"), t54["Cm_alpha"],
+             _AERO_CAUSES["Cm_alpha"]),
             ("CL_dc", cdc_whole, cdc_half,
              "the whole aircraft's CL_delta_c vanishes by antisymmetry (Eq 3.10) in a linear "
              "lattice; the published value is a small non-linear residue")):
         rows.append(_num(
             f"ae.t54_{name}", sec, f"{name} ({pub54.loc[name, 'description']})", "Table 5.4",
             str(pub54.loc[name, "unit"]), f"T5.4|{name}|value", dis, con, 0.0, rtol=VLM_RTOL,
-            cause=cause, open_cause=name in ("CL_alpha", "Cm_alpha"),
-            consistent=("right wing's own camber lift on S_w" if name == "CL_dc" else
-                        "same inputs"), where=where))
+            cause=cause, consistent=("right wing's own camber lift on S_w" if name == "CL_dc"
+                                     else "the book's default lattice at the Table 4.1 "
+                                     "state"), where=where))
     models = _ae_models()
     F = np.logspace(np.log10(2.0), 2.0, 60_000)
     V, h = _approach()
@@ -968,7 +1009,7 @@ def rows_future_work():
     divergence), a better camber distribution and the refined (66-panel) lattice."""
     from vcwing import aeroelastic as ae
     from vcwing import camber_design as cd
-    from vcwing import citation, fem, roll, structure, vlm
+    from vcwing import fem, roll, structure, vlm
 
     sec = "6.5 Future work"
     rows = []
@@ -1036,11 +1077,9 @@ def rows_future_work():
     n_base, n_fine = (published_value(f"Q|{k}") for k in ("span_panels",
                                                           "span_panels_converged"))
     ch, txt = {}, {}
-    for m, form in (("dissertation", "printed"), ("consistent", "standard")):
+    for m in ("dissertation", "consistent"):
         base = _derivatives(m)[0]
-        fine = vlm.derivatives(citation.citation_v(span_factor=n_fine / n_base,
-                                                   camber_form=form),
-                               _model_state(m)[1])
+        fine = vlm.derivatives(_aircraft(m, n_fine / n_base), _model_state(m)[1])
         st = fine.attrs["solution"].strips
         counts = {"base": int(((base.attrs["solution"].strips["surface"] == "wing")
                                & (base.attrs["solution"].strips["side"] >= 0)).sum()),
@@ -1056,8 +1095,9 @@ def rows_future_work():
         "Sec. 4.1.2, 6.2", f"{n_base:g} x {_q('chord_panels')} panels sufficiently accurate",
         txt["dissertation"],
         txt["consistent"], ok["dissertation"], ok["consistent"],
-        cause="the pitching moment (the tail sits in the wing's wake) is not converged at "
-              f"{counts['base']} spanwise panels",
+        cause="with Tornado's fuselage plates the wing-root wake passes through the "
+              "horizontal plate near the trim angle (a lattice artefact, Sec. 4.1 of the "
+              f"book): Cm is not converged at {counts['base']} spanwise panels",
         consistent=f"our lattice with {counts['fine']} instead of {counts['base']} spanwise "
                    "panels per wing",
         where=W_VLM))
