@@ -258,25 +258,27 @@ class Surface:
         return float(self.stations()["chord"][-1])
 
     def mac(self) -> dict[str, float]:
-        """Geometric mean aerodynamic chord (int c^2 dy / int c dy over the right side) and
-        the spanwise position and leading-edge x of the chord-weighted centroid."""
+        """Geometric mean aerodynamic chord (int c^2 ds / int c ds over the right side)
+        and its station: ``s`` in-plane distance from the root, ``y`` and ``z`` wing-frame
+        coordinates of its leading edge point and ``x_le`` its leading-edge x."""
         st = self.stations()
-        num = den = ynum = xnum = 0.0
+        le = st["le"]
+        seg = np.linalg.norm(np.diff(le[:, 1:], axis=0), axis=1)
+        s_nodes = np.concatenate([[0.0], np.cumsum(seg)])
+        num = den = 0.0
+        acc = np.zeros(4)  # s, x, y, z weighted by c
         for i in range(len(self.partitions)):
-            c0, c1 = st["chord"][i], st["chord"][i + 1]
-            y0 = np.hypot(st["le"][i][1], st["le"][i][2])
-            y1 = np.hypot(st["le"][i + 1][1], st["le"][i + 1][2])
             t = np.linspace(0.0, 1.0, 201)
-            c = c0 + (c1 - c0) * t
-            y = y0 + (y1 - y0) * t
-            x = st["le"][i][0] + (st["le"][i + 1][0] - st["le"][i][0]) * t
-            w = np.full_like(t, (y1 - y0) / 200.0)
+            c = st["chord"][i] + (st["chord"][i + 1] - st["chord"][i]) * t
+            pts = le[i] + np.outer(t, le[i + 1] - le[i])
+            s = s_nodes[i] + (s_nodes[i + 1] - s_nodes[i]) * t
+            w = np.full_like(t, (s_nodes[i + 1] - s_nodes[i]) / 200.0)
             w[[0, -1]] *= 0.5
             num += np.sum(c * c * w)
             den += np.sum(c * w)
-            ynum += np.sum(c * y * w)
-            xnum += np.sum(c * x * w)
-        return {"mac": num / den, "y": ynum / den, "x_le": xnum / den}
+            acc += np.array([np.sum(c * s * w), *(np.sum(c * pts[:, k] * w) for k in range(3))])
+        s_, x_, y_, z_ = acc / den
+        return {"mac": num / den, "s": s_, "y": y_, "z": z_, "x_le": x_}
 
     def with_partition(self, index: int, **changes) -> Surface:
         """A copy with partition ``index`` changed (e.g. panel counts)."""
