@@ -329,3 +329,22 @@ def test_consistent_stability_at_approach(our_aero):
                                V_range=(1.0, 3000.0))
     assert not sb.unstable_at_min
     assert sb.flutter_speed > 3 * ae.vmo_tas(H)
+
+
+def test_published_stability_boundary(pub_struct, pub_aero):
+    """The published model is stable only in a narrow low-speed band and flutters far
+    below the approach speed; the quasi-steady consistent model is never stable."""
+    sb = ae.stability_boundary("published", structure=pub_struct, aero=pub_aero)
+    assert sb.unstable_at_min and sb.divergence_speed is None
+    assert len(sb.stable_intervals) == 1
+    lo, hi = sb.stable_intervals[0]
+    assert sb.flutter_speed == pytest.approx(hi)
+    assert sb.flutter_speed < V_APPROACH
+    # just inside / outside the band, by the eigenvalues
+    assert ae.is_stable(ae.system_matrices(0.5 * (lo + hi), variant="published",
+                                           structure=pub_struct, aero=pub_aero)[0])
+    assert not ae.is_stable(ae.system_matrices(1.01 * hi, variant="published",
+                                               structure=pub_struct, aero=pub_aero)[0])
+    qs = ae.stability_boundary("consistent", aero=rect_wing(),
+                               structure=structure.wing_matrices("consistent"))
+    assert qs.unstable_at_min and qs.stable_intervals == () and qs.flutter_speed is None

@@ -629,11 +629,12 @@ class StabilityBoundary:
     airspeeds [m/s] searched in ``V_range``.
 
     ``divergence_speed``: lowest V with det(K_s - K_aero(V)) = 0 (a real eigenvalue through
-    zero; static divergence), None if none.  ``flutter_speed``: lowest V at which an
-    oscillatory mode becomes unstable -- with ``damping=True`` the lowest upward zero
-    crossing of the largest real part among complex eigenvalues, with ``damping=False``
-    the lowest coalescence (the two frequencies of det(K - omega^2 M) = 0 merge; the
-    discriminant crosses zero); None if none.  ``flutter_frequency`` [Hz] there.
+    zero; static divergence), None if none.  ``flutter_speed``: lowest V at which a stable
+    speed range ends by an oscillatory mode becoming unstable -- with ``damping=True`` an
+    upward zero crossing of the largest real part among complex eigenvalues, with
+    ``damping=False`` a coalescence (the two frequencies of det(K - omega^2 M) = 0 merge;
+    the discriminant crosses zero); None if none (in particular when the system is never
+    stable in ``V_range``).  ``flutter_frequency`` [Hz] there.
     ``unstable_at_min``: the system is already unstable at ``V_range[0]`` (then the
     boundary lies below the searched range; a quasi-steady model without apparent mass can
     be unstable at any speed > 0).  ``crossings``: every stability change found, as
@@ -729,13 +730,13 @@ def stability_boundary(variant="consistent", h=1000.0, *, V_range=(1.0, 300.0), 
     else:
         fl = [(v, -d) for v, d in _roots(disc, grid)]  # disc + -> - is an onset
         unstable0 = bool(disc(lo) < 0 or detK(lo) < 0)
-    V_fl = f_fl = None
+    onsets = []
     for v, d in fl:
         o = osc(eig(v))
         f = float(np.abs(o[np.argmax(o.real)].imag)) / (2 * np.pi) if o.size else 0.0
         crossings.append((v, "onset" if d > 0 else "recovery", "oscillatory", f))
-        if d > 0 and V_fl is None:
-            V_fl, f_fl = v, f
+        if d > 0:
+            onsets.append((v, f))
     crossings.sort()
     if damping:
         edges = [v for v, _ in _roots(lambda V: float(eig(V).real.max()) / scale, grid)]
@@ -751,6 +752,14 @@ def stability_boundary(variant="consistent", h=1000.0, *, V_range=(1.0, 300.0), 
                 intervals[-1] = (intervals[-1][0], v1)
             else:
                 intervals.append((v0, v1))
+    # flutter: an oscillatory onset that ends a stable speed range (an onset inside an
+    # already unstable range, e.g. a real pair turning complex beyond divergence, is not)
+    ends = [b for _, b in intervals if b < hi]
+    V_fl = f_fl = None
+    for v, f in onsets:
+        if any(abs(v - b) <= 1e-5 * max(1.0, v) for b in ends):
+            V_fl, f_fl = v, f
+            break
     return StabilityBoundary(variant=variant, h=float(h), V_range=(lo, hi), damping=damping,
                              apparent_mass=apparent_mass, divergence_speed=V_div,
                              flutter_speed=V_fl, flutter_frequency=f_fl,
