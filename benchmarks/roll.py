@@ -1,18 +1,27 @@
 """Benchmark of the camber slider: time per live setting (goal <= 0.2 s, issue 6).
 
-Run: ``.venv/bin/python benchmarks/roll.py [--repeat N]``.  Prints the median and worst
-wall time of one slider setting (one VLM solve + strip table) for each distribution law,
-and the time of the one-off work behind the book (a 9-point sweep, the optimizer's
-quadratic model and the SLSQP runs).
+Run: ``.venv/bin/python benchmarks/roll.py [--repeat N] [--blas-threads N]``.  Prints the
+median and worst wall time of one slider setting (one VLM solve + strip table, after the
+one-off kernel cache of :mod:`vcwing.vlm_cache`) for each distribution law, and the time
+of the one-off work behind the book (kernel cache, a 9-point sweep, the optimizer's
+quadratic model and the SLSQP runs).  BLAS runs single-threaded unless
+``--blas-threads`` says otherwise: on a shared 2-core machine a multi-threaded LU of the
+742 x 742 lattice matrix is 10-20 times slower than a single-threaded one.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
+import sys
 import time
 
-import numpy as np
+if __name__ == "__main__":  # must precede the first numpy import
+    _n = sys.argv[sys.argv.index("--blas-threads") + 1] if "--blas-threads" in sys.argv else "1"
+    os.environ["OPENBLAS_NUM_THREADS"] = os.environ["OMP_NUM_THREADS"] = _n
+
+import numpy as np  # noqa: E402
 
 
 def _timeit(fn, repeat):
@@ -28,6 +37,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=10)
     ap.add_argument("--skip-optimizer", action="store_true")
+    ap.add_argument("--blas-threads", default="1", help="OPENBLAS_NUM_THREADS (default 1)")
     args = ap.parse_args(argv)
 
     import vcwing
@@ -40,7 +50,11 @@ def main(argv=None):
                          delta_e=np.radians(t41["delta_e_deg"]))
     t0 = time.perf_counter()
     vlm.solve(ac, st)
-    print(f"first solve (lattice + factorization): {time.perf_counter() - t0:.3f} s")
+    print(f"BLAS threads: {os.environ.get('OPENBLAS_NUM_THREADS')}")
+    print(f"vlm.solve (lattice + kernel + LU): {time.perf_counter() - t0:.3f} s")
+    t0 = time.perf_counter()
+    roll.solve(ac, st)
+    print(f"one-off kernel cache (vlm_cache) + first solve: {time.perf_counter() - t0:.3f} s")
     b0, bf, semi = cd.actuation_stations(ac)
     _, (y0, y1) = roll.aileron(ac)
     stations = roll.wing_stations(ac, st)
