@@ -507,6 +507,23 @@ def rows_aerodynamics():
         "aero.CL_curve_error", sec, "|error| of the lift-curve slope against the published data",
         "Sec. 4.1.3, 6.2", "%", "Q|CL_curve_error", dis, con, 0.5,
         cause=_AERO_CAUSES["CL_alpha"], consistent=f"{con:.1f} %", where=where))
+    clmax = published_value("Q|CLmax_23012")
+    peak = {m: float(_derivatives(m)[0].attrs["solution"].strips.query("surface == 'wing'")
+                     ["cl"].max()) for m in ("dissertation", "consistent")}
+    rows.append(_claim(
+        "aero.below_stall", sec, f"no wing strip exceeds the section CL_max = {clmax:g} at "
+        "the trim state", "Sec. 4.1.1", "the wing is below the stall at approach",
+        f"largest strip cl {peak['dissertation']:.3f} (Table 4.1 state)",
+        f"largest strip cl {peak['consistent']:.3f} (our trim)",
+        peak["dissertation"] < clmax, peak["consistent"] < clmax,
+        cause="a strip exceeds the section CL_max", consistent="strip cl of our lattice",
+        where=where))
+    rows.append(_num(
+        "aero.alpha_stall", sec, "stall angle, the limit of the model's validity",
+        "Sec. 4.1.3, 6.2, 6.4", "deg", "Q|alpha_stall_deg", None, None, 0.0,
+        cause="an inviscid lattice has no stall: the quoted angle is the airfoil's, not a "
+              "result of the model",
+        consistent="not computable (inviscid)", where=where))
     nolift = ("the manufacturer's spanwise lift distribution of Figure 4.1 is only plotted, "
               "not tabulated: there is no published curve to integrate")
     for qid, what in (("lift_excess_total", "lift area above the published curve"),
@@ -1158,6 +1175,7 @@ CONCLUSIONS = (
     # (conclusion of Sec. 6.2-6.4 with {quoted_id} placeholders, scorecard keys deciding it)
     ("Trim at a high angle of attack, alpha = {trim_alpha_deg} deg, delta_e = "
      "{trim_delta_e_deg} deg (Sec. 6.2)", ("trim.alpha", "trim.delta_e")),
+    ("The wing is below the stall at the approach state (Sec. 4.1.1)", ("aero.below_stall",)),
     ("delta_k in {delta_k_min}..{delta_k_max} keeps the maximum camber within "
      "{camber_limit} %c (Sec. 3.2.2, 6.1)", ("camber.limit_225",)),
     ("The static bending deflection of the discrete beam is verified to "
