@@ -348,3 +348,48 @@ def test_published_stability_boundary(pub_struct, pub_aero):
     qs = ae.stability_boundary("consistent", aero=rect_wing(),
                                structure=structure.wing_matrices("consistent"))
     assert qs.unstable_at_min and qs.stable_intervals == () and qs.flutter_speed is None
+
+
+def test_tip_strip_is_the_classical_typical_section():
+    """One unit-span strip at the tip (W = H = 1) with apparent mass is the typical section
+    of Theodorsen theory with C(k) = 1, written here independently with h positive down
+    (Bisplinghoff, Ashley & Halfman; Hodges & Pierce):
+      m h'' + S_th th'' + k_h h = -L,  S_th h'' + I th'' + k_th th = M_ea,
+      L = pi rho b^2 (h'' + U th' - b a th'') + 2 pi rho U b (h' + U th + b (1/2 - a) th'),
+      M_ea = pi rho b^2 (b a h'' - U b (1/2 - a) th' - b^2 (1/8 + a^2) th'')
+             + 2 pi rho U b^2 (a + 1/2) (h' + U th + b (1/2 - a) th').
+    With w = -h our S is -S_th.  Flutter and divergence speeds must agree."""
+    b, ah, rho = 1.0, -0.2, isa(H).density
+    m, S_th, I_th, k_h, k_th = 50.0, 5.0, 10.0, 5.0e4, 1.0e5
+    st = structure.GeneralizedMatrices(M=m, I_theta=I_th, S=-S_th, k_w=k_h, k_theta=k_th,
+                                       semispan=1.0)
+    aero = ae.AeroInputs(y=[1.0], cl_alpha=[2 * np.pi], a=b * (ah + 0.5), r=b * (0.5 - ah),
+                         CL_alpha=2 * np.pi, Cm_alpha=0.0, CL_delta_c=0.0, S_w=2 * b,
+                         c_ref=2 * b, semispan=1.0, chord=[2 * b], width=[1.0])
+
+    def A_ref(U):
+        pr = np.pi * rho
+        Ma = np.array([[pr * b**2, -pr * b**3 * ah],
+                       [-pr * b**3 * ah, pr * b**4 * (0.125 + ah**2)]])
+        cq = 2 * pr * U * b  # circulatory lift per (h' + U th + b(1/2 - a) th')
+        Ca = np.array([[cq, pr * b**2 * U + cq * b * (0.5 - ah)],
+                       [-cq * b * (ah + 0.5),
+                        pr * b**3 * U * (0.5 - ah) - cq * b**2 * (ah + 0.5) * (0.5 - ah)]])
+        Ka = np.array([[k_h, cq * U], [0.0, k_th - cq * U * b * (ah + 0.5)]])
+        Ms = np.array([[m, S_th], [S_th, I_th]]) + Ma
+        Mi = np.linalg.inv(Ms)
+        return np.block([[-Mi @ Ca, -Mi @ Ka], [np.eye(2), np.zeros((2, 2))]])
+
+    for U in (30.0, 120.0):
+        ours = ae.eigenvalues(ae.system_matrices(U, H, structure=st, aero=aero,
+                                                 apparent_mass=True)[0])
+        ref = ae.eigenvalues(A_ref(U))
+        np.testing.assert_allclose(np.sort_complex(ours), np.sort_complex(ref), rtol=1e-9)
+    sb = ae.stability_boundary("consistent", H, V_range=(5.0, 1000.0), structure=st,
+                               aero=aero, apparent_mass=True)
+    from scipy.optimize import brentq
+
+    u_f = brentq(lambda U: np.linalg.eigvals(A_ref(U)).real.max(), 5.0, sb.flutter_speed * 1.5)
+    assert sb.flutter_speed == pytest.approx(u_f, rel=1e-6)
+    u_d = np.sqrt(k_th / (2 * np.pi * rho * b**2 * (ah + 0.5)))  # textbook divergence
+    assert sb.divergence_speed == pytest.approx(u_d, rel=1e-8)
