@@ -254,3 +254,32 @@ def test_equal_roll_comparison_matches_target(cit):
     assert tab.loc["camber", "setting"] == pytest.approx(1.0, rel=1e-6)
     # the aileron's added load has the larger strip-to-strip step (its edges)
     assert tab.loc["aileron", "max_jump"] > tab.loc["camber", "max_jump"]
+
+
+# ----------------------------------------------------------------- max-camber axis
+def test_max_camber_axis_mappings():
+    from vcwing import data
+
+    t = data.table("5.2")
+    da = np.radians(t["delta_a_deg"].to_numpy())
+    # 'table' reproduces Table 5.2 at its rows, signed by the control
+    np.testing.assert_allclose(roll.max_camber_pct(da, "aileron", mapping="table"),
+                               np.sign(da) * t["camber_aileron"], atol=1e-12)
+    np.testing.assert_allclose(roll.max_camber_pct(-t["delta_c"], "camber", mapping="table"),
+                               -np.sign(t["delta_c"]) * t["camber_variable"], atol=1e-12)
+    # 'linear': the Sec. 5.2 equivalences (11 deg, 2.25) sit at 6 %c
+    da6, dc6 = roll.equivalent_deflections()
+    assert roll.max_camber_pct(da6, "aileron") == pytest.approx(6.0)
+    assert roll.max_camber_pct(-dc6, "camber") == pytest.approx(-6.0)
+    # 'increment': camber change z0 delta_c with the printed, sampled z0 = 1.855 %c
+    # (Table 5.2, row 0) to its 4 printed digits
+    z0 = t["camber_variable"].iloc[0]
+    assert roll.max_camber_pct(1.0, "camber", mapping="increment") == pytest.approx(z0,
+                                                                                   abs=5e-4)
+    # an aileron increases the maximum camber less than its trailing-edge drop (Table 5.2)
+    inc = roll.max_camber_pct(da[1:3], "aileron", mapping="increment", hinge=0.68)
+    assert np.all((inc > 0) & (inc < t["camber_aileron"].to_numpy()[1:3]))
+    with pytest.raises(ValueError, match="mapping"):
+        roll.max_camber_pct(0.1, "aileron", mapping="other")
+    with pytest.raises(ValueError, match="Table 5.2"):
+        roll.max_camber_pct(3.0, "camber", mapping="table")

@@ -31,19 +31,16 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.interpolate import BSpline
 
+from vcwing.camber import _finite  # the package's finiteness check (ValueError naming it)
+
 __all__ = [
     "CamberLaw", "LinearLaw", "TrapezoidLaw", "SplineLaw", "aileron_span_law",
-    "spline_basis", "blend",
+    "spline_basis", "blend", "antisymmetric_limit", "QuadraticResponse",
+    "fit_quadratic_response", "SplineDesign", "spline_design", "actuation_stations",
+    "Optimum", "optimize_max_roll", "optimize_min_drag",
 ]
 
 _BLENDS = ("linear", "cosine")
-
-
-def _finite(name, value):
-    v = np.asarray(value, dtype=float)
-    if not np.all(np.isfinite(v)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return v
 
 
 def blend(s, kind="cosine"):

@@ -31,7 +31,10 @@ from scipy.integrate import solve_ivp
 from scipy.special import lambertw
 
 __all__ = [
-    "RollModel", "assumed_ixx", "steady_roll_parameter",
+    "RollModel", "assumed_ixx", "steady_roll_parameter", "solve", "solve_control", "sweep",
+    "wing_strips", "wing_stations", "strip_loads", "max_camber_pct", "equivalent_deflections",
+    "aileron", "load_jumps", "max_load_jump", "roll_damping", "equal_roll_comparison",
+    "setting", "slider_data", "CONTROLS", "MAPPINGS",
 ]
 
 
