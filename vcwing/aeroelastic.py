@@ -905,8 +905,8 @@ def bode_figure(systems: dict, inp="alpha", f_hz=None, *, features=None, title="
 
 def sweep_figure(sweeps: dict, *, title=""):
     """Root locus (Im against Re [1/s]), V-g (damping ratio against V [m/s]) and V-f
-    (damped frequency [Hz] against V) for ``{label: speed_sweep DataFrame}``; oscillatory
-    modes only in V-g and V-f (real roots have no frequency)."""
+    (damped frequency [Hz] against V) for ``{label: speed_sweep DataFrame}``; V-g also
+    marks real roots (zeta = +1 stable, -1 divergent); V-f shows oscillatory modes only."""
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
@@ -918,7 +918,11 @@ def sweep_figure(sweeps: dict, *, title=""):
             o = osc[osc["mode"] == m].sort_values("V")
             axes[1].plot(o.V, o.zeta, f"C{k}.", ms=2)
             axes[2].plot(o.V, o.f_d, f"C{k}.", ms=2)
-        axes[1].plot([], [], f"C{k}o", label=label)
+        real = sw[np.abs(sw.imag) <= 1e-6]
+        axes[1].plot(real.V, real.zeta, f"C{k}x", ms=2, alpha=0.5)
+        pre = f"{label}: " if len(sweeps) > 1 else ""
+        axes[1].plot([], [], f"C{k}o", label=f"{pre}oscillatory")
+        axes[1].plot([], [], f"C{k}x", label=f"{pre}real root (-1: divergent)")
     fig.colorbar(sc, ax=axes[0], label="V [m/s]")
     axes[0].axvline(0, color="k", lw=0.8)
     axes[0].set_xlabel("Re λ [1/s]")
