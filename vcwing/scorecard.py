@@ -743,22 +743,39 @@ def rows_roll():
     rows = []
     deficit = {m: {c: _pct(1 - _per_camber(s[m], "c", c) / _per_camber(s[m], "a", c))
                    for c in ("Cl", "Cn", "CY")} for m in s}
-    lin = ("the linear Eq 3.10 law puts its largest camber at the tip, where the load "
-           "vanishes; our lattice and Tornado's weigh this differently")
-    rows.append(_num(
-        "roll.effectiveness_deficit", sec, "rolling moment of variable camber below the "
-        "aileron's at equal maximum camber (6 %c)", "Sec. 5.2.2, 6.3, 6.4; Figure 5.6", "%",
-        "Q|roll_effectiveness_deficit", deficit["dissertation"]["Cl"],
-        deficit["consistent"]["Cl"], 0.0, rtol=VLM_RTOL, cause=lin, open_cause=True,
-        consistent=f"{deficit['consistent']['Cl']:.1f} % per %c of exact maximum camber",
-        where=where))
-    for c, fig in (("Cn", "5.7"), ("CY", "5.8")):
+    six = published_value("Q|camber_limit")
+    q44 = published_value("Q|roll_effectiveness_deficit")
+    q40 = published_value("Q|yaw_sideforce_coupling_deficit")
+
+    def rescaled(coef, name):
+        """The deficit with our aileron scaled to Tornado's effectiveness (Table 4.3)."""
+        ratio = _aero_value("dissertation", name) / published_value(f"T4.3|{name}|tornado")
+        return ratio, _pct(1 - (1 - deficit["dissertation"][coef] / 100) * ratio)
+
+    tol = {"Cl": VLM_RTOL * q44, "Cn": 5.0, "CY": 5.0}
+    for c, fig, qid, name in (("Cl", "5.6", "roll_effectiveness_deficit", "Cl_da"),
+                              ("Cn", "5.7", "yaw_sideforce_coupling_deficit", "Cn_da"),
+                              ("CY", "5.8", "yaw_sideforce_coupling_deficit", None)):
+        target = q44 if c == "Cl" else q40
+        if name is None:
+            cause, open_ = ("no Tornado CY_delta_a is printed to compare the aileron with; "
+                            "our lattice's aileron side force is small and sensitive to the "
+                            "fin-tail junction"), True
+        else:
+            ratio, resc = rescaled(c, name)
+            cause = (f"our aileron's {name} is {abs(_pct(ratio - 1)):.0f} % "
+                     f"{'above' if ratio > 1 else 'below'} Tornado's (Table 4.3: "
+                     f"{_AERO_CAUSES[name]}); with Tornado's aileron the deficit is "
+                     f"{resc:.1f} %")
+            open_ = abs(resc - target) > tol[c]
+        what = ("rolling moment" if c == "Cl" else c)
         rows.append(_num(
-            f"roll.coupling_deficit_{c}", sec, f"{c} of variable camber below the aileron's "
-            "at 6 %c", f"Sec. 6.3; Figure {fig}", "%", "Q|yaw_sideforce_coupling_deficit",
-            deficit["dissertation"][c], deficit["consistent"][c], 5.0,
-            cause=lin, open_cause=True, consistent=f"{deficit['consistent'][c]:.1f} %",
-            where=where))
+            f"roll.{'effectiveness_deficit' if c == 'Cl' else 'coupling_deficit_' + c}", sec,
+            f"{what} of variable camber below the aileron's at equal maximum camber "
+            f"({six:g} %c)", f"Sec. 5.2.2, 6.3, 6.4; Figure {fig}", "%", f"Q|{qid}",
+            deficit["dissertation"][c], deficit["consistent"][c], tol[c], cause=cause,
+            open_cause=open_, consistent=f"{deficit['consistent'][c]:.1f} % per %c of "
+            "exact maximum camber", where=where))
     semi = {m: _model_state(m)[0].b / 2 for m in s}
     area = {m: _pct(_lift_area(s[m]["c", 1], semi[m]) / _lift_area(s[m]["a", 1], semi[m])
                     - 1) for m in s}
