@@ -243,11 +243,12 @@ def _model_state(model):
 def _derivatives(model):
     """Stability and control derivatives and the zero-incidence coefficients of a model:
     (derivatives DataFrame, solution at alpha = delta_e = 0)."""
-    from vcwing import roll, vlm
+    from vcwing import vlm
 
     ac, st = _model_state(model)
-    d = vlm.derivatives(ac, st, lattice=roll._lattice(ac))
-    zero = roll.solve(ac, replace(st, alpha=0.0, delta_e=0.0))
+    lat = vlm.build_lattice(ac)
+    d = vlm.derivatives(ac, st, lattice=lat)
+    zero = vlm.solve(ac, replace(st, alpha=0.0, delta_e=0.0), lattice=lat)
     return d, zero
 
 
