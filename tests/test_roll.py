@@ -283,3 +283,18 @@ def test_max_camber_axis_mappings():
         roll.max_camber_pct(0.1, "aileron", mapping="other")
     with pytest.raises(ValueError, match="Table 5.2"):
         roll.max_camber_pct(3.0, "camber", mapping="table")
+
+
+def test_solve_falls_back_to_vlm_when_cache_breaks(cit, monkeypatch):
+    from vcwing import vlm, vlm_cache
+
+    ac, st = cit
+
+    def broken(*_a, **_k):
+        raise TypeError("internals changed")
+
+    monkeypatch.setattr(roll, "_CACHE_BROKEN", False)
+    monkeypatch.setattr(vlm_cache, "solver", broken)
+    with pytest.warns(RuntimeWarning, match="vlm_cache"):
+        r = roll.solve(ac, st)
+    assert r.CL == pytest.approx(vlm.solve(ac, st).CL, rel=1e-12)

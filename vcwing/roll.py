@@ -187,10 +187,24 @@ _LATTICES: dict = {}
 def solve(aircraft, state, delta_k=None):
     """:func:`vcwing.vlm.solve` with the influence kernel cached per aircraft, alpha and
     beta (:mod:`vcwing.vlm_cache`; identical results, about ten times faster when
-    sweeping a control)."""
+    sweeping a control).  Should the cache no longer fit the solver's internals (it
+    reuses them), a warning is issued once and :func:`vcwing.vlm.solve` is used."""
+    global _CACHE_BROKEN
     from vcwing import vlm_cache
 
-    return vlm_cache.solver(aircraft, state).solve(state, delta_k)
+    if not _CACHE_BROKEN:
+        try:
+            return vlm_cache.solver(aircraft, state).solve(state, delta_k)
+        except (TypeError, AttributeError, ImportError) as err:
+            import warnings
+
+            _CACHE_BROKEN = True
+            warnings.warn(f"vcwing.vlm_cache does not match vcwing.vlm any more ({err!r}); "
+                          "using vcwing.vlm.solve", RuntimeWarning, stacklevel=2)
+    return _vlm().solve(aircraft, state, delta_k, lattice=_lattice(aircraft))
+
+
+_CACHE_BROKEN = False
 
 
 def solver_lattice(aircraft, state):
