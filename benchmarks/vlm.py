@@ -126,19 +126,34 @@ def versus_aerosandbox(sizes, repeat):
 
 
 def big(repeat):
+    """N = 8000 wing in a fresh process, so that the peak resident memory is ours."""
+    import subprocess
+
+    out = subprocess.run([sys.executable, __file__, "--big-only"], capture_output=True,
+                         text=True, check=True)
+    print("\n" + out.stdout.strip())
+
+
+def big_only():
     ac = uniform_wing(40, 20)
-    td, d = best(lambda: vlm.derivatives(ac, WING_STATE), repeat)
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB -> GB
-    n = d.attrs["solution"].lattice.n_panels
-    print(f"\nN = {n}: derivative set {td:.2f} s, peak resident memory {rss:.2f} GB "
-          "(target < 4 GB)")
+    ts, s = best(lambda: vlm.solve(ac, WING_STATE), 1)
+    rss_s = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB -> GB
+    td, d = best(lambda: vlm.derivatives(ac, WING_STATE), 1)
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+    n = s.lattice.n_panels
+    print(f"N = {n}: solve {ts:.2f} s (peak resident memory {rss_s:.2f} GB), derivative "
+          f"set {td:.2f} s (ratio {td / ts:.2f}; peak {rss:.2f} GB; target < 4 GB)")
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small sizes only")
     ap.add_argument("--big", action="store_true", help="also N = 8000 (memory check)")
+    ap.add_argument("--big-only", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
+    if a.big_only:
+        big_only()
+        return
     repeat = 1 if a.quick else 2
     factors = [(1, 1), (2, 1), (2, 2)] if a.quick else [(1, 1), (2, 1), (4, 2), (6, 2.5)]
     citation_rows(factors, repeat)

@@ -120,3 +120,21 @@ def test_mirror_shortcut_matches_direct_evaluation():
     lhat = (lat.B - lat.A) / np.linalg.norm(lat.B - lat.A, axis=1, keepdims=True)
     perp = full - np.einsum("cik,ic->ik", full, lhat)[None] * lhat.T[:, :, None]
     assert np.allclose(vb, perp, rtol=1e-10, atol=1e-10)
+
+
+def test_mirror_influence_and_tangents_match_direct():
+    """influence_nt (n0/x projections serving mirror rows) equals the direct matrices."""
+    from vcwing.vlm import influence
+
+    lat = vlm.build_lattice(vcwing.citation_v(span_factor=0.5, chord_factor=0.5))
+    rng = np.random.default_rng(1)
+    theta = rng.normal(scale=0.2, size=lat.n_panels)  # asymmetric normals
+    u = np.array([math.cos(0.15), 0.0, math.sin(0.15)])
+    A, T = influence.influence_nt(lat, theta, u, tangents=True)
+    c, s = np.cos(theta)[:, None], np.sin(theta)[:, None]
+    n, t = c * lat.n0 + s * lat.t0, c * lat.t0 - s * lat.n0
+    An = np.vstack([v[0] for _, v in influence.blocks(lat, lat.C, u, dirs=[n])])
+    Tn = np.vstack([v[0] for _, v in influence.blocks(lat, lat.C, u, dirs=[t])])
+    assert np.allclose(A, An, rtol=1e-12, atol=1e-12)
+    g = rng.normal(size=lat.n_panels)
+    assert np.allclose(T @ g, Tn @ g, rtol=1e-10, atol=1e-10)

@@ -84,6 +84,8 @@ class _Plan:
         self.ia1, self.ib1 = lat.ia + 1, lat.ib + 1
         self.sa, self.sb = lat.start_a, lat.start_b
         self.blocks = lat.seg_blocks
+        sizes = (lat.seg_blocks[:, 1] - 1) * lat.seg_blocks[:, 2]
+        self.block_panels = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
         self.n = len(lat.A)
 
 
@@ -109,31 +111,34 @@ def _chunk_values(plan, x, y, z, dirs):
     g = (1.0 / _FOUR_PI) / den
     inf = _project(g, u[1] * sz - u[2] * sy, u[2] * sx - u[0] * sz, u[0] * sy - u[1] * sx,
                    dirs)
-    # bound vortices: point c (edge e) to point c + nc + 1 (edge e + 1), per block
+    # cumulative sums of (semi-infinite + chordwise) legs along each edge group
     m = x.shape[0]
-    ncomp = len(chain)
-    bound = [np.zeros((m, plan.L)) for _ in range(ncomp)]
-    for b0, ne, nc in plan.blocks:
-        w = nc + 1
-        a = slice(b0, b0 + (ne - 1) * w)
-        b = slice(b0 + w, b0 + ne * w)
-        fb, bx, by, bz = _segment_factor((rx[:, a], ry[:, a], rz[:, a]),
-                                         (rx[:, b], ry[:, b], rz[:, b]), rn[:, a], rn[:, b])
-        for out, v in zip(bound, _project(fb, bx, by, bz, dirs), strict=True):
-            out[:, a] = v
-    res = []
-    for c, i, bnd in zip(chain, inf, bound, strict=True):
+    fulls = []
+    for c, i in zip(chain, inf, strict=True):
         full = np.empty((m, plan.L + 1))
         full[:, 0] = 0.0
         full[:, 2:] = c
         full[:, 1 + st] = i
         np.cumsum(full, axis=1, out=full)
-        v = bnd[:, plan.ia]
-        v += full[:, plan.ib1]
-        v -= full[:, plan.sb]
-        v -= full[:, plan.ia1]
-        v += full[:, plan.sa]
-        res.append(v)
+        fulls.append(full)
+    res = [np.empty((m, plan.n)) for _ in fulls]
+    # per partition side: bound vortices (point c of edge j to point c + nc + 1 of edge
+    # j + 1) and the legs, all from strided views (no gathers).  Panel (j, k) has its
+    # bound ends at group offset nc - k of edges j and j + 1.
+    for (b0, ne, nc), p0 in zip(plan.blocks, plan.block_panels, strict=True):
+        ns, w = ne - 1, nc + 1
+        a = slice(b0, b0 + ns * w)
+        b = slice(b0 + w, b0 + ne * w)
+        fb, bx, by, bz = _segment_factor((rx[:, a], ry[:, a], rz[:, a]),
+                                         (rx[:, b], ry[:, b], rz[:, b]), rn[:, a], rn[:, b])
+        bvals = _project(fb, bx, by, bz, dirs)
+        for out, bv, full in zip(res, bvals, fulls, strict=True):
+            F = full[:, 1 + b0:1 + b0 + ne * w].reshape(m, ne, w)[:, :, nc:0:-1]
+            G = full[:, b0:b0 + ne * w].reshape(m, ne, w)[:, :, 0]
+            v = bv.reshape(m, ns, w)[:, :, nc:0:-1] + F[:, 1:]
+            v -= F[:, :-1]
+            v += (G[:, :-1] - G[:, 1:])[:, :, None]
+            out[:, p0:p0 + ns * nc] = v.reshape(m, ns * nc)
     return res
 
 
@@ -240,9 +245,14 @@ def normal_wash(lat, points, directions, u, *, xscale=1.0, chunk=CHUNK, lazy=Non
         full = np.empty((n_pts, lat.n_panels))
         full[K] = direct[k]
         direct[k] = None
-        full[img] = np.take(mirrored[k], lat.mirror, axis=1)
-        full[img] *= sign
-        mirrored[k] = None
+        mk = mirrored[k]
+        step = max(1, CHUNK // lat.n_panels)
+        for r0 in range(0, len(img), step):  # row blocks: small temporaries
+            r = slice(r0, r0 + step)
+            blk = np.take(mk[r], lat.mirror, axis=1)
+            blk *= sign
+            full[img[r]] = blk
+        mirrored[k] = mk = None
         out.append(full)
     return out
 
@@ -367,3 +377,71 @@ def induced_at_bound(lat, G, u, *, xscale=1.0, chunk=CHUNK):
             p1[ri] = (am[sel] @ GG)[:, k:]
             p2[ri] = (bm[sel] @ GG)[:, k:]
     return (e1.T[:, :, None] * p1[None]) + (e2.T[:, :, None] * p2[None])
+
+
+def influence_nt(lat, theta, u, *, xscale=1.0, chunk=CHUNK, tangents=False):
+    """Influence matrix ``A`` (normals n = cos(theta) n0 + sin(theta) x at the
+    collocation points) and, with ``tangents``, a lazy ``T`` (tangents t = dn/dtheta) for
+    ``T @ g``.  Both come from the two projections of the induced velocity on n0 and x,
+    which serve the mirror images too (M n0 of an image panel is n0 of its pair), so the
+    tangents cost no extra kernel work."""
+    c, s = np.cos(theta), np.sin(theta)
+    sym = _symmetric(lat, lat.C, u)
+    if sym is not None:
+        K, pair, img, sign = sym
+        if not np.allclose(lat.n0[img] * _MIRROR, lat.n0[pair], atol=1e-12):
+            sym = None
+    if sym is None:
+        n = c[:, None] * lat.n0 + s[:, None] * lat.t0
+        t = c[:, None] * lat.t0 - s[:, None] * lat.n0
+        mats = normal_wash(lat, lat.C, [n, t] if tangents else [n], u, xscale=xscale,
+                           chunk=chunk, lazy=[False, True] if tangents else [False])
+        return mats[0], (mats[1] if tangents else None)
+    N = lat.n_panels
+    P0 = np.empty((len(K), N))
+    P1 = np.empty((len(K), N))
+    xh = np.tile([1.0, 0.0, 0.0], (len(K), 1))
+    for rows, (a, b) in blocks(lat, lat.C[K], u, dirs=[lat.n0[K], xh], xscale=xscale,
+                               chunk=chunk):
+        P0[rows] = a
+        P1[rows] = b
+    A = np.empty((N, N))
+    cK, sK = c[K][:, None], s[K][:, None]
+    step = max(1, chunk // N)
+    for r0 in range(0, len(K), step):
+        r = slice(r0, r0 + step)
+        A[K[r]] = cK[r] * P0[r] + sK[r] * P1[r]
+    is_pair = ~lat.centre[K]
+    rows_p = np.flatnonzero(is_pair)
+    ci, si = c[img][:, None], s[img][:, None]
+    for r0 in range(0, len(rows_p), step):
+        r = slice(r0, r0 + step)
+        rp = rows_p[r]
+        blk = ci[r] * np.take(P0[rp], lat.mirror, axis=1)
+        blk += si[r] * np.take(P1[rp], lat.mirror, axis=1)
+        blk *= sign
+        A[img[r]] = blk
+    if not tangents:
+        return A, None
+    return A, _LazyTangent(N, K, rows_p, img, c, s, P0, P1, lat.mirror, sign)
+
+
+class _LazyTangent:
+    """``T @ g`` for T[i, j] = w_j(C_i) . t_i from the n0/x projections of the computed
+    rows (see :func:`influence_nt`)."""
+
+    def __init__(self, n, K, rows_p, img, c, s, P0, P1, mirror, sign):
+        self.n, self.K, self.rows_p, self.img = n, K, rows_p, img
+        self.c, self.s, self.P0, self.P1 = c, s, P0, P1
+        self.mirror, self.sign = mirror, sign
+
+    def __matmul__(self, g):
+        g = np.asarray(g, float)
+        out = np.empty(self.n)
+        K, img = self.K, self.img
+        out[K] = self.c[K] * (self.P1 @ g) - self.s[K] * (self.P0 @ g)
+        gm = (self.sign * g)[self.mirror]
+        P1g = self.P1[self.rows_p] @ gm
+        P0g = self.P0[self.rows_p] @ gm
+        out[img] = self.c[img] * P1g - self.s[img] * P0g
+        return out

@@ -180,13 +180,10 @@ def _system(aircraft, lat, state, strip_dk, *, tangents, prandtl_glauert, wake=N
         if not M < 0.7:
             raise ValueError(f"Prandtl-Glauert correction needs Mach < 0.7, got {M:.3f}")
         xscale = 1.0 / math.sqrt(1.0 - M * M)
-    dirs = [n, t] if tangents else [n]
-    mats = influence.normal_wash(lat, lat.C, dirs, u, xscale=xscale,
-                                 lazy=[False, True][:len(dirs)])
-    A = mats[0]
-    T = mats[1] if tangents else None
-    lu = lu_factor(A, overwrite_a=not tangents, check_finite=False)
-    return _System(lat, u, xscale, n, t, A if tangents else None, T, lu)
+    A, T = influence.influence_nt(lat, theta, u, xscale=xscale, tangents=tangents)
+    lu = lu_factor(A, overwrite_a=True, check_finite=False)  # A is not needed afterwards
+    del A
+    return _System(lat, u, xscale, n, t, None, T, lu)
 
 
 def _forces(lat, rho, gamma, vtot):
