@@ -393,3 +393,30 @@ def test_tip_strip_is_the_classical_typical_section():
     assert sb.flutter_speed == pytest.approx(u_f, rel=1e-6)
     u_d = np.sqrt(k_th / (2 * np.pi * rho * b**2 * (ah + 0.5)))  # textbook divergence
     assert sb.divergence_speed == pytest.approx(u_d, rel=1e-8)
+
+
+def test_lost_damping_signs_cannot_rescue_stability(pub_struct, pub_aero):
+    """C_aero -> -C_aero leaves |G(jw)| unchanged (G(s) -> G(-s)) and negates every
+    eigenvalue; every sign reading of the two C_aero columns is unstable at 58 m/s."""
+    am = ae.aero_matrices(V_APPROACH, H, variant="published", aero=pub_aero)
+    Mg = np.array([[pub_struct.M, pub_struct.S], [pub_struct.S, pub_struct.I_theta]])
+    Ks = np.diag([pub_struct.k_w, pub_struct.k_theta])
+    Mi = np.linalg.inv(Mg)
+    B = np.zeros((4, 2))
+    B[:2, 0], B[:2, 1] = Mi @ am.b_alpha, Mi @ am.b_delta_c
+    C = np.zeros((2, 4))
+    C[0, 2] = C[1, 3] = 1.0
+
+    def A_of(s1, s2):
+        Cs = am.C * np.array([s1, s2])
+        return np.block([[Mi @ Cs, Mi @ (am.K - Ks)], [np.eye(2), np.zeros((2, 2))]])
+
+    f = np.logspace(0, 2, 500)
+    G = ae.frequency_response((A_of(1, 1), B, C, np.zeros((2, 2))), f)
+    Gm = ae.frequency_response((A_of(-1, -1), B, C, np.zeros((2, 2))), f)
+    np.testing.assert_allclose(np.abs(Gm), np.abs(G), rtol=1e-9)
+    np.testing.assert_allclose(np.sort_complex(-ae.eigenvalues(A_of(1, 1))),
+                               np.sort_complex(ae.eigenvalues(A_of(-1, -1))), rtol=1e-9)
+    for s1 in (1, -1):
+        for s2 in (1, -1):
+            assert not ae.is_stable(A_of(s1, s2)), (s1, s2)

@@ -41,9 +41,12 @@ Variants (keyword ``variant``)
     but K_aero(2,2) = q S_w c Cm_alpha (the aircraft pitch stiffness replaces the strip
     moment) and the alpha input vector of Eq 3.25, q S_w [CL_alpha, c Cm_alpha + a CL_alpha]
     (this is what makes the alpha and delta_c responses differ: troughs at 8 Hz for alpha,
-    9/48 Hz for delta_c).  Sign conventions are those of Eq 3.24c; the lost minus signs of
-    the PDF dump were restored so that C_aero(1,1) < 0 (plunge damping), which is also the
-    only choice that gives the published damped peak near 59-60 Hz.
+    9/48 Hz for delta_c).  Sign conventions are those of Eq 3.24c (C_aero(1,1) < 0: plunge
+    damping); the minus signs lost in the PDF dump cannot be recovered from the figures:
+    C_aero -> -C_aero maps every eigenvalue lambda -> -lambda and G(s) -> G(-s), so the
+    Bode magnitudes are identical.  Of the four sign readings of the two C_aero columns,
+    the two that give the published damped peak are this one and its negative, and all
+    four are unstable at 58 m/s.
 ``"consistent"`` -- dimensionally consistent strip theory: strip i carries its own dynamic
     pressure x chord x width, L_i = q c_i dy_i cl_alpha,i alpha_i; the generalized forces
     are mode weighted, Q_w = sum_i L_i W_i, Q_theta = sum_i (a_i L_i + M_c/4,i) H_i
