@@ -134,12 +134,24 @@ def big(repeat):
     print("\n" + out.stdout.strip())
 
 
+def peak_rss_gb() -> float:
+    """Peak resident memory of this process [GB]: VmHWM of /proc/self/status (reset at
+    exec, unlike ru_maxrss, which a child inherits from its forked parent)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return float(line.split()[1]) / 1024**2  # kB -> GB
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+
+
 def big_only():
     ac = uniform_wing(40, 20)
     ts, s = best(lambda: vlm.solve(ac, WING_STATE), 1)
-    rss_s = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2  # kB -> GB
+    rss_s = peak_rss_gb()
     td, d = best(lambda: vlm.derivatives(ac, WING_STATE), 1)
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+    rss = peak_rss_gb()
     n = s.lattice.n_panels
     print(f"N = {n}: solve {ts:.2f} s (peak resident memory {rss_s:.2f} GB), derivative "
           f"set {td:.2f} s (ratio {td / ts:.2f}; peak {rss:.2f} GB; target < 4 GB)")
