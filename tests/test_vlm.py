@@ -138,3 +138,72 @@ def test_mirror_influence_and_tangents_match_direct():
     assert np.allclose(A, An, rtol=1e-12, atol=1e-12)
     g = rng.normal(size=lat.n_panels)
     assert np.allclose(T @ g, Tn @ g, rtol=1e-10, atol=1e-10)
+
+
+def test_prandtl_glauert_scales_high_aspect_ratio_slope():
+    """Goethert/Prandtl-Glauert: for a high-aspect-ratio wing the lift slope grows close
+    to 1/beta (exactly for AR -> infinity); for AR 40, M = 0.5 within 2 % of 1/beta of the
+    section part (lifting-line: CLa = a0/beta / (1 + a0/(beta pi AR)) ... bounded below by
+    the incompressible value)."""
+    ac = single_wing(span=200.0, root_chord=1.0, n_span=60, n_chord=2, span_spacing="cosine")
+    a = math.radians(1.0)
+    st = vlm.FlightState(alpha=a, V=170.0, h=0.0)  # M = 0.5 at sea level
+    beta = math.sqrt(1 - st.mach ** 2)
+    inc = vlm.solve(ac, st).CL / a
+    comp = vlm.solve(ac, st, prandtl_glauert=True).CL / a
+    # lifting-line estimate of the compressible slope from the incompressible one
+    ar = 200.0
+    a0 = inc / (1 - inc / (math.pi * ar))
+    expect = (a0 / beta) / (1 + a0 / (beta * math.pi * ar))
+    assert comp == pytest.approx(expect, rel=0.02)
+    with pytest.raises(ValueError, match="Mach"):
+        vlm.solve(ac, vlm.FlightState(alpha=a, V=300.0, h=0.0), prandtl_glauert=True)
+
+
+def test_strip_table_integrates_to_the_coefficients():
+    ac = vcwing.citation_v()
+    s = vlm.solve(ac, vlm.FlightState(alpha=0.15, V=58.0, h=1000.0, delta_a=0.1))
+    st = s.strips
+    for col in ("surface", "side", "y", "z", "chord", "width", "cl", "c_cl", "gamma"):
+        assert col in st.columns
+    # strip lift (cl q c width) sums to the aircraft lift
+    assert (st.cl * st.chord * st.width).sum() / ac.S == pytest.approx(s.CL, rel=1e-12)
+    w = st[st.surface == "wing"]
+    assert len(w) == 42 and np.all(np.diff(w.y) > 0)  # left tip to right tip
+    assert s.forces.shape == (s.lattice.n_panels, 3)
+
+
+def test_fuselage_options_and_camber_form():
+    base = vlm.build_lattice(vcwing.citation_v()).surface_names
+    assert "fuselage_h" not in base and "vtail" in base
+    both = vlm.build_lattice(vcwing.citation_v(fuselage="both")).surface_names
+    assert {"fuselage_h", "fuselage_v"} <= set(both)
+    with pytest.raises(ValueError, match="fuselage"):
+        vcwing.citation_v(fuselage="round")
+    st = vlm.FlightState(alpha=0.1, V=58.0, h=1000.0, delta_c=1.0)
+    a = vlm.solve(vcwing.citation_v(), st)
+    b = vlm.solve(vcwing.citation_v(camber_form="printed"), st)
+    assert a.CL != b.CL and a.CL == pytest.approx(b.CL, rel=0.05)
+    flat = vlm.solve(vcwing.citation_v(camber=False), st.with_(delta_c=0.0))
+    assert flat.CL < a.CL  # camber adds lift
+
+
+def test_more_bad_input():
+    ac = vcwing.citation_v()
+    st = vlm.FlightState(alpha=0.1, V=58.0, h=1000.0)
+    with pytest.raises(ValueError, match="delta_a"):
+        vlm.solve(ac, st.with_(delta_a=math.radians(26)))
+    with pytest.raises(ValueError, match="FlightState"):
+        vlm.solve(ac, {"alpha": 0.1})
+    with pytest.raises(ValueError, match="h"):
+        vlm.FlightState(alpha=0.1, V=58.0, h=1e6)
+    with pytest.raises(ValueError, match="finite"):
+        vlm.FlightState(alpha=0.1, V=58.0, beta=math.inf)
+    with pytest.raises(ValueError, match="delta_k"):
+        vlm.solve(ac, st, delta_k=np.full(42, 5.0))  # beyond the 6 %c camber limit
+    with pytest.raises(ValueError, match="delta_k"):
+        vlm.solve(ac, st, delta_k=np.full(42, np.nan))
+    with pytest.raises(ValueError, match="unknown input"):
+        vlm.linearize(ac, st, inputs=("gamma",))
+    with pytest.raises(ValueError, match="wake"):
+        vlm.solve(ac, st, wake=(0.0, 0.0, 0.0))
