@@ -85,3 +85,16 @@ def test_strip_slopes_and_camber_influence_are_consistent(aircraft):
     s0 = vlm.solve(aircraft, st)
     s1 = vlm.solve(aircraft, st, delta_k=dk)
     assert s1.Cl - s0.Cl == pytest.approx(ci["Cl"].to_numpy() @ dk, rel=1e-6)
+
+
+def test_derivatives_exact_with_prandtl_glauert(aircraft):
+    """The stretched (Prandtl-Glauert) lattice keeps the linearization exact, including
+    the wake-rotation term in alpha and beta."""
+    st = vlm.FlightState(alpha=math.radians(8.0), V=150.0, h=1000.0, beta=0.05,
+                         delta_a=0.05)
+    names = ("alpha", "beta", "delta_a")
+    lin = vlm.linearize(aircraft, st, inputs=names, prandtl_glauert=True)
+    for n in names:
+        fd = central(aircraft, st, n, 1e-5, prandtl_glauert=True)
+        for c in vlm.COEFFICIENTS:
+            assert lin.coef.loc[c, n] == pytest.approx(fd[c], rel=1e-5, abs=1e-8)
