@@ -9,8 +9,8 @@ and the wake direction ``u`` (the free stream: alpha, beta), not on the camber a
 control deflections, rates or speed.  :class:`CachedSolver` stores both kernels and
 assembles ``A = sum_k W_k n_k`` for the panel normals of each setting: the same
 equations, the same :class:`vcwing.vlm.Solution` (checked against ``vlm.solve`` to
-round-off in the tests), about ten times faster.  Memory: 6 N^2 floats (N = 742 panels for
-the Citation V: 26 MB).
+round-off in the tests), about ten times faster.  Memory: 6 N^2 floats (N of the order of
+700 panels for the Citation V: about 25 MB).
 """
 
 from __future__ import annotations
