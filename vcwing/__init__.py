@@ -32,7 +32,7 @@ __version__ = "0.1.0"
 _SUBMODULES = {
     "data", "atmosphere", "camber", "geometry", "citation", "vlm", "trim", "sections",
     "structure", "beam", "fem", "aeroelastic", "roll", "camber_design", "interactive", "scorecard",
-    "rcam", "viz",
+    "rcam", "viz", "vlm_cache",
 }
 # Top-level conveniences: name -> (module, attribute)
 _ALIASES = {
