@@ -57,6 +57,20 @@ def best(f, repeat):
     return min(t), out
 
 
+def best_pair(f, g, repeat):
+    """Best-of-``repeat`` times of f and g measured alternately (the machine is shared:
+    interleaving exposes both to the same load)."""
+    tf, tg, out = [], [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = f()
+        tf.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        g()
+        tg.append(time.perf_counter() - t0)
+    return min(tf), min(tg), out
+
+
 def citation_rows(factors, repeat):
     print("Citation V (whole aircraft), wing lattice refined; times in s")
     print(f"{'N':>6} {'solve':>8} {'derivs':>8} {'ratio':>6}  CL      Cm")
@@ -69,8 +83,7 @@ def citation_rows(factors, repeat):
         def full(ac=ac):
             return vlm.derivatives(ac, STATE)
 
-        ts, s = best(one, repeat)
-        td, _ = best(full, repeat)
+        ts, td, s = best_pair(one, full, repeat)
         n = s.lattice.n_panels
         print(f"{n:6d} {ts:8.3f} {td:8.3f} {td / ts:6.2f}  {s.CL:.4f}  {s.Cm:.4f}")
 
@@ -109,8 +122,8 @@ def versus_aerosandbox(sizes, repeat):
     print(f"{'N':>6} {'vcwing':>8} {'ASB':>8} {'speedup':>8} {'derivs':>8}  CL ours  CL ASB")
     for k, m in sizes:
         ac = uniform_wing(k, m)
-        ts, s = best(lambda ac=ac: vlm.solve(ac, WING_STATE), repeat)
-        td, _ = best(lambda ac=ac: vlm.derivatives(ac, WING_STATE), repeat)
+        ts, td, s = best_pair(lambda ac=ac: vlm.solve(ac, WING_STATE),
+                              lambda ac=ac: vlm.derivatives(ac, WING_STATE), repeat)
         plane = asb_wing(ac)
         op = asb.OperatingPoint(velocity=STATE.V, alpha=math.degrees(STATE.alpha))
 
@@ -166,7 +179,7 @@ def main(argv=None):
     if a.big_only:
         big_only()
         return
-    repeat = 1 if a.quick else 2
+    repeat = 1 if a.quick else 3
     factors = [(1, 1), (2, 1), (2, 2)] if a.quick else [(1, 1), (2, 1), (4, 2), (6, 2.5)]
     citation_rows(factors, repeat)
     sizes = [(4, 10), (10, 10)] if a.quick else [(4, 10), (10, 10), (20, 20)]
