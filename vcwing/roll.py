@@ -34,7 +34,7 @@ __all__ = [
     "RollModel", "assumed_ixx", "steady_roll_parameter", "solve", "solve_control", "sweep",
     "wing_strips", "wing_stations", "strip_loads", "max_camber_pct", "equivalent_deflections",
     "aileron", "load_jumps", "max_load_jump", "roll_damping", "equal_roll_comparison",
-    "setting", "slider_data", "CONTROLS", "MAPPINGS",
+    "setting", "slider_data", "coupling_deficits", "CONTROLS", "MAPPINGS",
 ]
 
 
@@ -549,3 +549,74 @@ def slider_data(aircraft, state, laws, delta_c_values):
             L.append(loads[["law", "delta_c", "y", "eta_pct", "c_cl"]])
             C.append(dict(law=label, delta_c=dc, **co))
     return pd.concat(L, ignore_index=True), pd.DataFrame(C)
+
+
+# ============================================================== coupling deficits (Sec. 6.3)
+def _lattice_split(result, aircraft, component=1):
+    """Force component (body y by default) [N] of each surface of ``result``."""
+    lat = result.lattice
+    F = np.asarray(result.forces)[:, component]
+    surf = np.asarray(lat.surface)
+    return {s.name: float(F[surf == i].sum()) for i, s in enumerate(aircraft.surfaces)}
+
+
+def coupling_deficits(aircraft, state, *, delta_a=None, delta_c=None, reference="tornado"):
+    """Why the yaw and side-force deficits of the camber law differ from the published
+    "about 40 %" (Sec. 6.3): each deficit split into a roll part and a coupling part.
+
+    With ``X`` one of Cl, Cn, CY, the change of ``X`` from the undeflected aircraft at the
+    6 %c settings (``delta_a`` [rad], ``delta_c`` [-]; default
+    :func:`equivalent_deflections`) and ``kappa = X / Cl`` the coupling per unit rolling
+    moment, the deficit is ``1 - X_c/X_a = 1 - (Cl_c/Cl_a) (kappa_c/kappa_a)``.  The roll
+    part ``Cl_c/Cl_a`` depends on the aileron's strength; Table 4.3's aileron
+    (``reference``: ``"tornado"`` or ``"published"`` column of ``Cl_da``) replaces ours in
+    ``deficit_ref_aileron_pct = 1 - Cl_c/(Cl_da_ref delta_a) (kappa_c/kappa_a)``, keeping
+    our coupling ratio (a property of the load shapes).  The published 44 % and 40 % imply
+    ``kappa_c/kappa_a = 0.60/0.56 = 1.07`` for both Cn and CY (column
+    ``published_kappa_ratio``).  ``deficit_ref_Cn_da_pct``: the Cn deficit against
+    Table 4.3's own ``Cn_da`` (no CY_da is printed).
+
+    Returns a DataFrame indexed Cl, Cn, CY with columns aileron, camber, deficit_pct,
+    kappa_ratio, deficit_ref_aileron_pct, published_pct, published_kappa_ratio.
+    ``attrs["side_force_N"]``: the side force [N] of each surface (body y) added by each
+    control -- the wing's tilted (dihedral) lift and the fin's sidewash oppose, so CY is a
+    small difference and its deficit amplifies any difference in the fin's share.
+    """
+    import pandas as pd
+
+    from vcwing import data
+
+    if reference not in ("tornado", "published"):
+        raise ValueError(f"reference must be 'tornado' or 'published', got {reference!r}")
+    d6a, d6c = equivalent_deflections()
+    da = d6a if delta_a is None else float(delta_a)
+    dc = d6c if delta_c is None else float(delta_c)
+    if da == 0 or dc == 0:
+        raise ValueError(f"delta_a and delta_c must be non-zero, got {da!r}, {dc!r}")
+    st = replace(state, delta_a=0.0, delta_c=0.0)
+    r0 = solve(aircraft, st)
+    ra = solve_control(aircraft, st, "aileron", da)
+    rc = solve_control(aircraft, st, "camber", dc)
+    t43 = data.table("4.3").set_index("derivative")[reference]
+    q44 = data.quoted("roll_effectiveness_deficit").value / 100
+    q40 = data.quoted("yaw_sideforce_coupling_deficit").value / 100
+    rows = {}
+    dcl_a, dcl_c = ra.Cl - r0.Cl, rc.Cl - r0.Cl
+    roll_ref = dcl_c / (float(t43["Cl_da"]) * da)
+    for c in ("Cl", "Cn", "CY"):
+        xa, xc = getattr(ra, c) - getattr(r0, c), getattr(rc, c) - getattr(r0, c)
+        kap = (xc / dcl_c) / (xa / dcl_a)
+        pub = q44 if c == "Cl" else q40
+        rows[c] = dict(aileron=xa, camber=xc, deficit_pct=100 * (1 - xc / xa),
+                       kappa_ratio=kap, deficit_ref_aileron_pct=100 * (1 - roll_ref * kap),
+                       published_pct=100 * pub,
+                       published_kappa_ratio=(1 - pub) / (1 - q44))
+    df = pd.DataFrame.from_dict(rows, orient="index")
+    df["deficit_ref_Cn_da_pct"] = np.nan
+    df.loc["Cn", "deficit_ref_Cn_da_pct"] = 100 * (1 - df.loc["Cn", "camber"]
+                                                   / (float(t43["Cn_da"]) * da))
+    s0, sa, sc = (_lattice_split(r, aircraft) for r in (r0, ra, rc))
+    df.attrs["side_force_N"] = pd.DataFrame(
+        {"aileron": {k: sa[k] - s0[k] for k in s0}, "camber": {k: sc[k] - s0[k] for k in s0}})
+    df.attrs["reference"] = reference
+    return df
