@@ -19,6 +19,9 @@ execute:
   timeout: 600
   allow_errors: false
 
+bibtex_bibfiles:
+  - book/references.bib
+
 html:
   use_repository_button: false
   use_issues_button: false
@@ -35,4 +38,6 @@ sphinx:
   config:
     # no widget/require.js scripts from CDNs (see shared notes: offline book)
     nb_ipywidgets_js: {}
+    # Markdown outputs (IPython.display.Markdown) parsed as MyST, so $...$ math renders
+    nb_render_markdown_format: myst
     html_show_copyright: false

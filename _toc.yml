@@ -4,4 +4,21 @@ parts:
   - caption: Chapters
     numbered: true
     chapters:
+      - file: notebooks/01_introduction
+      - file: notebooks/02_methodology
       - file: notebooks/03_mathematical_model
+      - file: notebooks/04_verification_validation
+      - file: notebooks/05_application
+      - file: notebooks/06_conclusions
+  - caption: Appendices
+    chapters:
+      - file: notebooks/appendix_a_three_view
+      - file: notebooks/appendix_b_strip_properties
+      - file: notebooks/appendix_c_geometry
+      - file: notebooks/appendix_d_weight_balance
+      - file: notebooks/appendix_e_aerodynamics
+      - file: notebooks/appendix_f_rcam
+      - file: notebooks/appendix_g_longitudinal
+  - caption: Back matter
+    chapters:
+      - file: book/references
