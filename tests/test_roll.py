@@ -298,3 +298,26 @@ def test_solve_falls_back_to_vlm_when_cache_breaks(cit, monkeypatch):
     with pytest.warns(RuntimeWarning, match="vlm_cache"):
         r = roll.solve(ac, st)
     assert r.CL == pytest.approx(vlm.solve(ac, st).CL, rel=1e-12)
+
+
+def test_coupling_deficits_decomposition(cit):
+    # deficit = 1 - (Cl_c/Cl_a) kappa_c/kappa_a exactly; Cl's coupling ratio is 1; with
+    # Table 4.3's Tornado aileron the Cl deficit is the published 44 % within 3 points and
+    # the Cn deficit (our coupling ratio kept) the published "about 40 %" within 5 points;
+    # the per-surface side forces add up to CY q S.
+    from vcwing import data
+
+    ac, st = cit
+    d = roll.coupling_deficits(ac, st)
+    r = d.loc["Cl", "camber"] / d.loc["Cl", "aileron"]
+    np.testing.assert_allclose(d["deficit_pct"], 100 * (1 - r * d["kappa_ratio"]), rtol=1e-12)
+    assert d.loc["Cl", "kappa_ratio"] == pytest.approx(1.0, abs=1e-12)
+    q44 = data.quoted("roll_effectiveness_deficit").value
+    q40 = data.quoted("yaw_sideforce_coupling_deficit").value
+    assert d.loc["Cl", "deficit_ref_aileron_pct"] == pytest.approx(q44, abs=3.0)
+    assert d.loc["Cn", "deficit_ref_aileron_pct"] == pytest.approx(q40, abs=5.0)
+    sf = d.attrs["side_force_N"]
+    assert sf["aileron"].sum() == pytest.approx(d.loc["CY", "aileron"] * st.dynamic_pressure
+                                                * ac.S, rel=1e-9)
+    with pytest.raises(ValueError, match="reference"):
+        roll.coupling_deficits(ac, st, reference="avl")
