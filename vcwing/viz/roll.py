@@ -171,6 +171,7 @@ def table_5_2b(ctx=None):
 def smoothness_summary(ctx=None):
     """Numbers for the Sec. 5.2.1 prose: the whole-load and added-load jumps [m] of the
     aileron and camber loads and of the undeflected wing, their largest added loads [m],
+    where the largest added-load jumps sit (``*_at``: strip pair, % semi-span),
     and the lift-area excess of the camber curve over the aileron curve [%] with the
     published value (``data.quoted("camber_lift_area_excess")``)."""
     c = _ctx(ctx)
@@ -180,7 +181,11 @@ def smoothness_summary(ctx=None):
         return float(np.max(np.abs(roll.strip_loads(r)["c_cl"].to_numpy()
                                    - roll.strip_loads(c.res0)["c_cl"].to_numpy())))
 
+    jc = roll.load_jumps(c.res_c, base=c.res0).iloc[0]
+    ja = roll.load_jumps(c.res_a, base=c.res0).iloc[0]
     return dict(
+        added_jump_c_at=(jc.y_inner / c.semi * 100, jc.y_outer / c.semi * 100),
+        added_jump_a_at=(ja.y_inner / c.semi * 100, ja.y_outer / c.semi * 100),
         jump_0=roll.max_load_jump(c.res0), jump_a=roll.max_load_jump(c.res_a),
         jump_c=roll.max_load_jump(c.res_c),
         added_jump_a=roll.max_load_jump(c.res_a, base=c.res0),
