@@ -124,3 +124,39 @@ def test_live_slider_redraws():
         vi.live_slider(figure, min=1.0, max=0.0, step=0.1)
     with pytest.raises(ValueError, match="value"):
         vi.live_slider(figure, min=0.0, max=1.0, step=0.1, value=3.0)
+
+
+# ------------------------------------------------------------------ offline book extension
+def _offline_ext():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "book" / "_ext" / "vcwing_offline.py"
+    spec = importlib.util.spec_from_file_location("vcwing_offline", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_external_fetch_detection():
+    ext = _offline_ext()
+    html = """
+    <script src="https://cdn.example.org/plotly.js"></script>
+    <script src="../_static/vcwing/plotly.min.js"></script>
+    <link rel="stylesheet" href="//fonts.example.com/css">
+    <link rel="canonical" href="https://example.org/page.html">
+    <a href="https://example.org/paper.pdf">paper</a>
+    <img src="http://127.0.0.1:8000/x.png"><img src="../_images/fig.png">
+    <div style="background: url('https://img.example.net/bg.png')"></div>
+    """
+    assert sorted(ext.external_fetches(html)) == sorted([
+        "https://cdn.example.org/plotly.js", "//fonts.example.com/css",
+        "https://img.example.net/bg.png"])
+
+
+def test_config_registers_offline_extensions():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "_config.yml").read_text()
+    assert "sphinx-mathjax-offline" in text and "vcwing_offline: book/_ext" in text
+    assert "nb_ipywidgets_js: {}" in text
