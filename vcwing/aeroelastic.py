@@ -148,7 +148,8 @@ class AeroInputs:
             v = getattr(self, name)
             if v is None:
                 continue
-            arr = np.asarray(v, float).reshape(-1)
+            arr = np.array(v, dtype=float).reshape(-1)  # a private, read-only copy
+            arr.setflags(write=False)
             if arr.size != n:
                 raise ValueError(f"AeroInputs.{name} has {arr.size} strips, expected {n} "
                                  "(the length of y)")
