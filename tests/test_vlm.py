@@ -207,3 +207,43 @@ def test_more_bad_input():
         vlm.linearize(ac, st, inputs=("gamma",))
     with pytest.raises(ValueError, match="wake"):
         vlm.solve(ac, st, wake=(0.0, 0.0, 0.0))
+
+
+def test_vortex_core_limit_and_smoothing():
+    """Finite vortex core (Aircraft.vortex_core): a vanishing core reproduces the line
+    vortex; a core far smaller than the panels changes a wing's lift little; a core radius
+    of the panel size reduces the singular near field, so the influence matrix's diagonal
+    (the panel's own bound vortex at half a panel chord) shrinks; negative radii raise."""
+    import dataclasses
+
+    ac = single_wing(span=5.0, root_chord=1.0, n_span=8, n_chord=4)
+    st = STATE
+    s0 = vlm.solve(ac, st)
+    tiny = vlm.solve(dataclasses.replace(ac, vortex_core=1e-7), st)
+    assert tiny.CL == pytest.approx(s0.CL, rel=1e-9)
+    small = vlm.solve(dataclasses.replace(ac, vortex_core=1e-3), st)
+    assert small.CL == pytest.approx(s0.CL, rel=2e-3)
+    big = vlm.solve(dataclasses.replace(ac, vortex_core=0.1), st)
+    assert abs(big.CL / s0.CL - 1) > 5e-3  # a core of 0.4 panel chords is not neutral
+    with pytest.raises(ValueError, match="vortex_core"):
+        dataclasses.replace(ac, vortex_core=-0.1)
+    with pytest.raises(ValueError, match="vortex_core"):
+        dataclasses.replace(ac, vortex_core=float("nan"))
+
+
+def test_vortex_core_derivatives_exact():
+    """With a finite core the derivative set (incl. the rotation of the free-stream wake
+    with alpha and beta) still equals central differences of the solution."""
+    import dataclasses
+
+    ac = dataclasses.replace(vcwing.citation_v(fuselage="both"), vortex_core=0.05)
+    st = vlm.FlightState(alpha=math.radians(8.0), V=58.0, h=1000.0)
+    d = vlm.derivatives(ac, st)
+    h = 1e-5
+    for name, coefs in (("alpha", ("CL", "Cm")), ("beta", ("CY", "Cn"))):
+        x0 = getattr(st, name)
+        sp = vlm.solve(ac, st.with_(**{name: x0 + h}))
+        sm = vlm.solve(ac, st.with_(**{name: x0 - h}))
+        for c in coefs:
+            fd = (getattr(sp, c) - getattr(sm, c)) / (2 * h)
+            assert d.loc[c, name] == pytest.approx(fd, rel=1e-5, abs=1e-7)

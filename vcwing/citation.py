@@ -104,7 +104,7 @@ def _fin_partitions(P, rudder, split=True):
 def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0,
                fuselage: bool | str = False, engine: bool = True, tails: bool = True,
                camber: bool = True, camber_form: str = "standard",
-               fin_split: bool = True) -> Aircraft:
+               fin_split: bool = True, vortex_core: float | None = None) -> Aircraft:
     """The Citation V lattice of Appendix A.
 
     Parameters
@@ -128,6 +128,9 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     fin_split : split the fin at the horizontal tail's root height (default); False gives
         the single fin partition of Figure A.1 (11 equal panels), whose third row of
         collocation points lies 2.5 mm from the tail's root vortex lines.
+    vortex_core : finite vortex-core radius [m] of every vortex segment and trailing leg
+        (``Aircraft.vortex_core``); None takes ``vlm.vortex_core`` of the geometry file
+        (0: Tornado's singular line vortex).
     """
     path = Path(path) if path is not None else GEOMETRY_FILE
     P = _Params(_read(str(path)), path)
@@ -202,6 +205,8 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     return Aircraft(surfaces=tuple(surfaces), S=P("reference", "S"), c=P("reference", "c"),
                     b=P("reference", "b"), cg=(P("cg", "x"), P("cg", "y"), P("cg", "z")),
                     variable_camber=vc, camber_form=camber_form, name="Cessna Citation V",
+                    vortex_core=(P("vlm", "vortex_core") if vortex_core is None
+                                 else float(vortex_core)),
                     notes={"mass": P("mass", "m"), "x_mac": P("reference", "x_mac"),
                            "y_mac": P("reference", "y_mac"), "source": str(path)})
 

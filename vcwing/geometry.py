@@ -315,7 +315,10 @@ class VariableCamber:
 class Aircraft:
     """Surfaces with reference quantities: area ``S`` [m^2], chord ``c`` [m], span ``b`` [m]
     and moment reference point ``cg`` (wing frame, m).  ``variable_camber`` sets the
-    Eq 3.10 law used for partitions with ``variable_camber=True``."""
+    Eq 3.10 law used for partitions with ``variable_camber=True``.  ``vortex_core`` [m]:
+    radius r_c of a finite vortex core applied to every vortex segment and trailing leg
+    (:mod:`vcwing.vlm.influence`); 0 (default) is the singular line vortex of Tornado,
+    whose cut-off (1e-7 m) is negligible."""
 
     surfaces: tuple[Surface, ...]
     S: float
@@ -325,11 +328,14 @@ class Aircraft:
     variable_camber: VariableCamber | None = None
     camber_form: str = "standard"
     name: str = "aircraft"
+    vortex_core: float = 0.0
     notes: dict = field(default_factory=dict, compare=False, hash=False)
 
     def __post_init__(self):
         for n in ("S", "c", "b"):
             _check_positive(f"Aircraft.{n}", getattr(self, n))
+        if not (math.isfinite(self.vortex_core) and self.vortex_core >= 0.0):
+            raise ValueError(f"Aircraft.vortex_core must be >= 0 m, got {self.vortex_core!r}")
         if _check_finite("Aircraft.cg", self.cg).shape != (3,):
             raise ValueError(f"Aircraft.cg must be (x, y, z), got {self.cg!r}")
         names = [s.name for s in self.surfaces]

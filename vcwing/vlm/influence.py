@@ -10,7 +10,12 @@ and by a semi-infinite line from P along the unit vector u (vortex pointing to i
     v = (u x r) / (4 pi |r| (|r| - u.r)),  r = X - P.
 
 Points on a segment or on its extension inside the segment (self-induction of a bound
-vortex at its own midpoint) get zero.  A horseshoe of panel j is
+vortex at its own midpoint) get zero.  An optional finite core of radius r_c
+(``Lattice.core``; 0 by default) multiplies both kernels by h^2 / (h^2 + r_c^2), h the
+distance of X from the vortex line (h^2 = |r1 x r2|^2 / |r2 - r1|^2, resp. |u x r|^2):
+the Scully / Burnham-Hallock smoothing of free-wake codes (AVL's kernel also takes a core
+radius), which removes the 1/h singularity of a leg passing close to a collocation point.
+A horseshoe of panel j is
 ``-SI(TE_a) - chain_a(k..TE) + bound(A->B) + chain_b(k..TE) + SI(TE_b)``; the chordwise
 chains are shared by all panels of an edge, so they are computed once per elementary
 edge segment and combined by cumulative sums; the distances from a point to all vortex
@@ -29,9 +34,10 @@ _EPS = 1e-12
 _FOUR_PI = 4.0 * np.pi
 
 
-def _segment_factor(r1, r2, n1, n2):
+def _segment_factor(r1, r2, n1, n2, core=0.0):
     """f = (|r1| + |r2|) / (4 pi |r1||r2| (|r1||r2| + r1.r2)), 0 on the segment line
-    inside the segment or at its ends; and the cross product r1 x r2 (components)."""
+    inside the segment or at its ends; and the cross product r1 x r2 (components).
+    ``core`` > 0: f times the core factor h^2 / (h^2 + core^2)."""
     r1x, r1y, r1z = r1
     r2x, r2y, r2z = r2
     n12 = n1 * n2
@@ -51,6 +57,10 @@ def _segment_factor(r1, r2, n1, n2):
     cy -= r1x * r2z
     cz = r1x * r2y
     cz -= r1y * r2x
+    if core > 0.0:
+        c2 = cx * cx + cy * cy + cz * cz
+        l2 = (r1x - r2x) ** 2 + (r1y - r2y) ** 2 + (r1z - r2z) ** 2
+        f *= c2 / (c2 + (core * core) * l2 + 1e-300)
     return f, cx, cy, cz
 
 
@@ -87,6 +97,7 @@ class _Plan:
         sizes = (lat.seg_blocks[:, 1] - 1) * lat.seg_blocks[:, 2]
         self.block_panels = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
         self.n = len(lat.A)
+        self.core = float(getattr(lat, "core", 0.0))
 
 
 def _chunk_values(plan, x, y, z, dirs):
@@ -99,7 +110,7 @@ def _chunk_values(plan, x, y, z, dirs):
     # chordwise legs: column c (>= 1) joins point c (fore) to point c - 1 (aft)
     f, cx, cy, cz = _segment_factor((rx[:, 1:], ry[:, 1:], rz[:, 1:]),
                                     (rx[:, :-1], ry[:, :-1], rz[:, :-1]),
-                                    rn[:, 1:], rn[:, :-1])
+                                    rn[:, 1:], rn[:, :-1], plan.core)
     chain = _project(f, cx, cy, cz, dirs)
     # semi-infinite legs from the group starts (trailing-edge points) along u
     st = plan.starts
@@ -109,6 +120,9 @@ def _chunk_values(plan, x, y, z, dirs):
     den = sn * (sn - ur)
     den[den <= _EPS * (sn * sn + _EPS)] = np.inf
     g = (1.0 / _FOUR_PI) / den
+    if plan.core > 0.0:
+        h2 = np.maximum(sn * sn - ur * ur, 0.0)
+        g *= h2 / (h2 + plan.core ** 2 + 1e-300)
     inf = _project(g, u[1] * sz - u[2] * sy, u[2] * sx - u[0] * sz, u[0] * sy - u[1] * sx,
                    dirs)
     # cumulative sums of (semi-infinite + chordwise) legs along each edge group
@@ -130,7 +144,8 @@ def _chunk_values(plan, x, y, z, dirs):
         a = slice(b0, b0 + ns * w)
         b = slice(b0 + w, b0 + ne * w)
         fb, bx, by, bz = _segment_factor((rx[:, a], ry[:, a], rz[:, a]),
-                                         (rx[:, b], ry[:, b], rz[:, b]), rn[:, a], rn[:, b])
+                                         (rx[:, b], ry[:, b], rz[:, b]), rn[:, a], rn[:, b],
+                                         plan.core)
         bvals = _project(fb, bx, by, bz, dirs)
         for out, bv, full in zip(res, bvals, fulls, strict=True):
             F = full[:, 1 + b0:1 + b0 + ne * w].reshape(m, ne, w)[:, :, nc:0:-1]
@@ -295,7 +310,8 @@ def wake_rotation(lat, points, gamma, u, dus, *, xscale=1.0, chunk=CHUNK):
 
         d v = [(du x r) / D + (u x r) |r| (du . r) / D^2] / (4 pi),  D = |r| (|r| - u.r),
 
-    summed over the trailing-edge nodes with their net leg strengths.  Returns
+    summed over the trailing-edge nodes with their net leg strengths (times the core
+    factor of the module docstring and plus its derivative when ``lat.core`` > 0).  Returns
     ``out[i][k]`` (n_i, 3) for point set i and direction k."""
     plan = _Plan(lat, u, xscale)
     s = plan.s
@@ -324,8 +340,18 @@ def wake_rotation(lat, points, gamma, u, dus, *, xscale=1.0, chunk=CHUNK):
         D[D <= _EPS * (nr * nr + _EPS)] = np.inf
         inv = sig / D
         cx, cy, cz = u1[1] * rz - u1[2] * ry, u1[2] * rx - u1[0] * rz, u1[0] * ry - u1[1] * rx
+        rc2 = plan.core ** 2
+        if rc2 > 0.0:  # core factor K = h^2 / (h^2 + rc^2), h^2 = |r|^2 - (u.r)^2
+            ur = u1[0] * rx + u1[1] * ry + u1[2] * rz
+            h2 = np.maximum(nr * nr - ur * ur, 0.0)
+            K = h2 / (h2 + rc2 + 1e-300)
+            dKc = -2.0 * rc2 * ur / (h2 + rc2 + 1e-300) ** 2  # dK = dKc (du . r)
+            inv0, inv = inv, inv * K
         for k, d in enumerate(d1):
-            w = nr * (d[0] * rx + d[1] * ry + d[2] * rz) * inv / D
+            dr = d[0] * rx + d[1] * ry + d[2] * rz
+            w = nr * dr * inv / D
+            if rc2 > 0.0:
+                w += inv0 * dKc * dr
             out[k, rows, 0] = ((d[1] * rz - d[2] * ry) * inv + cx * w).sum(axis=1)
             out[k, rows, 1] = ((d[2] * rx - d[0] * rz) * inv + cy * w).sum(axis=1)
             out[k, rows, 2] = ((d[0] * ry - d[1] * rx) * inv + cz * w).sum(axis=1)

@@ -39,7 +39,8 @@ class Lattice:
     ``seg_blocks`` (start, edge nodes, chordwise panels) per partition side; ``ia``/``ib``
     are the columns of a panel's bound-vortex ends, ``start_a``/``start_b`` the groups of
     its two edges (see :mod:`vcwing.vlm.influence`).
-    ``corners`` (N, 4, 3) panel corners (for plots).
+    ``corners`` (N, 4, 3) panel corners (for plots).  ``core`` [m]: vortex core radius
+    (``Aircraft.vortex_core``).
     Strip arrays (M): ``strip_table`` DataFrame-ready dict (surface, side, y, z, chord,
     width, dy ...), ``te_a``/``te_b`` trailing-edge points bounding each strip.
     """
@@ -74,6 +75,7 @@ class Lattice:
     mirror: np.ndarray | None = None
     centre: np.ndarray | None = None
     corners: np.ndarray | None = None
+    core: float = 0.0
 
     @property
     def n_panels(self) -> int:
@@ -222,7 +224,7 @@ def build_lattice(aircraft: Aircraft) -> Lattice:
         ia=np.concatenate(ia), ib=np.concatenate(ib), start_a=np.concatenate(sa),
         start_b=np.concatenate(sb), te_a=np.concatenate(te_a), te_b=np.concatenate(te_b),
         strips=strips, surface_names=names, mirror=mirror, centre=centre,
-        corners=cat["corners"])
+        corners=cat["corners"], core=float(getattr(aircraft, "vortex_core", 0.0)))
 
 
 def _mirror_map(C, M):

@@ -6,7 +6,8 @@
 * :func:`surface_breakdown` -- coefficients of each lifting surface (Appendix E build-up);
 * :func:`elliptic_loading` -- the reference elliptic span loading of Figure 4.1;
 * :func:`discretization_study` -- Figure 4.2;
-* :func:`three_view` -- the lattice in three views (Appendix A).
+* :func:`three_view` -- the lattice in three views (Appendix A);
+* :func:`model_variants` -- trim and stability of fuselage / wake / vortex-core variants.
 """
 
 from __future__ import annotations
@@ -152,3 +153,27 @@ def three_view(aircraft: Aircraft, axes=None, *, lattice=None, color="k", lw=0.4
     if axes[0].get_ylim()[0] < axes[0].get_ylim()[1]:
         axes[0].invert_yaxis()  # top view: right wing (y > 0) at the bottom, x aft to the right
     return axes
+
+
+def model_variants(variants: dict, mass: float, V: float, h: float) -> pd.DataFrame:
+    """Trim (Eq 4.1, :func:`vcwing.trim.level_flight`) and static-stability derivatives of
+    model variants, each at its own trim state (Table 4.1b of the book).
+
+    ``variants``: name -> ``(citation_v keyword dict, wake)``, ``wake`` None for the
+    free-stream wake (Tornado) or a fixed direction such as ``(1, 0, 0)`` (AVL).  Columns:
+    trim alpha and delta_e [deg], CL_alpha, Cm_alpha, Cm_de and Cn_beta [1/rad]."""
+    from ..citation import citation_v
+    from ..trim import level_flight
+    from .derivatives import linearize
+
+    rows = {}
+    for name, (kw, wake) in variants.items():
+        ac = citation_v(**kw)
+        t = level_flight(ac, mass, V, h, wake=wake)
+        lz = linearize(ac, t.state, inputs=("alpha", "delta_e", "beta"), wake=wake).coef
+        rows[name] = {"alpha [deg]": t.alpha_deg, "delta_e [deg]": t.delta_e_deg,
+                      "CL_alpha [1/rad]": lz.loc["CL", "alpha"],
+                      "Cm_alpha [1/rad]": lz.loc["Cm", "alpha"],
+                      "Cm_de [1/rad]": lz.loc["Cm", "delta_e"],
+                      "Cn_beta [1/rad]": lz.loc["Cn", "beta"]}
+    return pd.DataFrame(rows).T
