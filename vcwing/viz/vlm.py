@@ -30,7 +30,10 @@ __all__ = [
     "Context", "context", "table_4_1", "trim_summary", "VARIANTS", "table_4_1b",
     "variants_summary", "figure_4_1", "loading_summary", "discretization", "figure_4_2",
     "discretization_summary", "alpha_sweep", "figure_4_3_4", "table_4_2", "table_4_3",
-    "LATERAL_VARIANTS", "table_4_3b", "table_4_3c", "lateral_summary",
+    "LATERAL_VARIANTS", "table_4_3b", "table_4_3c", "lateral_summary", "figure_3_3",
+    "solution_summary", "derivative_check", "lifting_line_cl_alpha", "table_3_2b",
+    "figure_a_1_2", "three_view_summary", "geometry_summary", "planform_checks",
+    "table_e_1", "appendix_e_summary",
 ]
 
 WAKE_X = (1.0, 0.0, 0.0)
@@ -361,3 +364,230 @@ def lateral_summary() -> dict:
     lat1 = vlm.build_lattice(citation_v(fin_split=False))
     zc = lat1.C[lat1.surface == lat1.surface_names.index("vtail"), 2]
     return {"gap_mm": 1000 * float(np.min(np.abs(zc - c.ac.surface("htail").apex[2])))}
+
+
+# ---------------------------------------------------------------- Sec. 3.2.1 (part 03_2)
+def figure_3_3(ctx=None):
+    """Figure 3.3 (after the dissertation's panel-numbering sketch): panels, collocation
+    points (3/4 chord) and bound vortices (1/4 chord) of the inboard right wing in the
+    wing frame (x aft, y right) [m], one horseshoe drawn in full (bound segment, legs along
+    the panel edges to the trailing edge, then along the free stream)."""
+    from matplotlib.collections import LineCollection, PolyCollection
+
+    plt = _plt()
+    c = _ctx(ctx)
+    lat = c.lat
+    right = (lat.surface == 0) & (lat.C[:, 1] > 0) & (lat.C[:, 1] < 3.0)
+    fig, ax = plt.subplots(figsize=(9, 5.2))
+    ax.add_collection(PolyCollection(lat.corners[right][:, :, :2], facecolors="none",
+                                     edgecolors="0.6", linewidths=0.5))
+    ax.plot(*lat.C[right][:, :2].T, "C3.", ms=3, label="collocation points (3/4 chord)")
+    ax.add_collection(LineCollection(np.stack([lat.A[right], lat.B[right]], axis=1)[:, :, :2],
+                                     colors="C0", linewidths=0.9))
+    strip = lat.strip[np.flatnonzero(right)[30]]
+    pan = np.flatnonzero(lat.strip == strip)[4]
+    a, b = lat.A[pan], lat.B[pan]
+    u = c.state41.freestream() / c.V
+    for p, t in ((a, lat.te_a[strip]), (b, lat.te_b[strip])):
+        ax.plot([p[0], t[0], t[0] + 2.5 * u[0]], [p[1], t[1], t[1] + 2.5 * u[1]], "C2-",
+                lw=1.4)
+    ax.plot([a[0], b[0]], [a[1], b[1]], "C2-", lw=2.4, label="one horseshoe vortex")
+    ax.plot([], [], "C0-", label="bound vortices (1/4 chord)")
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.8, 4.5)
+    ax.set_ylim(3.0, 0.0)
+    ax.set_xlabel("$x_W$ [m] (aft)")
+    ax.set_ylabel("$y_W$ [m] (right wing)")
+    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("Figure 3.3: the lattice of the inboard right wing")
+    fig.tight_layout()
+    return fig
+
+
+def solution_summary(ctx=None) -> dict:
+    """One solution and the full derivative set at the Table 4.1 state, timed [s]
+    (wall clock on this machine): ``sol``, ``der``, ``t_solve``, ``t_der``."""
+    import time
+
+    c = _ctx(ctx)
+    t0 = time.perf_counter()
+    sol = vlm.solve(c.ac, c.state41, lattice=c.lat)
+    t1 = time.perf_counter()
+    der = vlm.derivatives(c.ac, c.state41, lattice=c.lat)
+    return {"sol": sol, "der": der, "t_solve": t1 - t0,
+            "t_der": time.perf_counter() - t1}
+
+
+def derivative_check() -> float:
+    """Largest relative difference (|exact - fd| / (|fd| + 0.001)) between the exact
+    derivative set and central differences of the nonlinear solution, on a coarse Citation
+    V lattice at a general state (sideslip, rates, every control and camber deflected)."""
+    small = citation_v(span_factor=0.5, chord_factor=0.5)
+    gen = vlm.FlightState(alpha=math.radians(8.0), V=58.0, h=1000.0, beta=0.05, p=0.1,
+                          q=0.02, r=-0.03, delta_e=-0.08, delta_a=0.05, delta_r=0.03,
+                          delta_c=0.5)
+    exact = vlm.derivatives(small, gen)
+    scale = {"p": small.b / (2 * gen.V), "q": small.c / (2 * gen.V),
+             "r": small.b / (2 * gen.V)}
+    fd = {}
+    for name in vlm.DERIVATIVE_INPUTS:
+        hh = 1e-5 if name != "delta_c" else 1e-4
+        s_ = scale.get(name, 1.0)
+        v = getattr(gen, name)
+        sp = vlm.solve(small, gen.with_(**{name: v + hh / s_}))
+        sm = vlm.solve(small, gen.with_(**{name: v - hh / s_}))
+        fd[name] = {k: (getattr(sp, k) - getattr(sm, k)) / (2 * hh) for k in vlm.COEFFICIENTS}
+    fd = pd.DataFrame(fd)
+    return float(((exact - fd).abs() / (fd.abs() + 1e-3)).to_numpy().max())
+
+
+def lifting_line_cl_alpha(aspect_ratio: float, n: int = 200) -> float:
+    """Prandtl lifting-line lift slope [1/rad] of a rectangular wing, a0 = 2 pi (Glauert
+    series with ``n`` odd terms, collocation at interior angles)."""
+    if not aspect_ratio > 0:
+        raise ValueError(f"aspect_ratio must be > 0, got {aspect_ratio!r}")
+    th = np.linspace(0, np.pi, n + 2)[1:-1]
+    k = np.arange(1, 2 * n, 2)
+    mu = 2 * np.pi / (4 * aspect_ratio)
+    A = np.linalg.solve(np.sin(np.outer(th, k)) * (mu * k / np.sin(th)[:, None] + 1),
+                        mu * np.ones(n))
+    return float(np.pi * aspect_ratio * A[0])
+
+
+def table_3_2b() -> pd.DataFrame:
+    """Table 3.2b (not in the dissertation): verification of :mod:`vcwing.vlm` against
+    Bertin & Smith (Example 7.2), the elliptic and 2-D limits, Prandtl's lifting line and
+    the Trefftz-plane drag (alpha = 1 deg, 20 m/s, sea level)."""
+    from vcwing.geometry import single_wing
+
+    a1 = math.radians(1.0)
+    st0 = vlm.FlightState(alpha=a1, V=20.0, h=0.0)
+
+    def cla(ac_):
+        return vlm.solve(ac_, st0).CL / a1
+
+    bs = cla(single_wing(span=5.0, root_chord=1.0, sweep=math.radians(45.0), n_span=4,
+                         n_chord=1))
+    ar40 = cla(single_wing(span=40.0, root_chord=1.0, n_span=100, n_chord=2,
+                           span_spacing="cosine"))
+    big = cla(single_wing(span=1000.0, root_chord=1.0, n_span=200, n_chord=1,
+                          span_spacing="cosine"))
+    tap = vlm.solve(single_wing(span=8.0, root_chord=1.0, taper=0.4, n_span=40, n_chord=4,
+                                span_spacing="cosine"), st0)
+    r8 = cla(single_wing(span=8.0, root_chord=1.0, n_span=40, n_chord=4))
+    ver = pd.DataFrame([
+        ["45 deg swept, AR 5, 4 x 1 horseshoes (Bertin & Smith, Example 7.2)",
+         "CL_alpha [1/rad]", 3.443, bs],
+        ["rectangular AR 40 (elliptic limit 2 pi AR/(AR+2))", "CL_alpha [1/rad]",
+         2 * math.pi * 40 / 42, ar40],
+        ["rectangular AR 1000 (2-D limit 2 pi AR/(AR+2))", "CL_alpha [1/rad]",
+         2 * math.pi * 1000 / 1002, big],
+        ["rectangular AR 8 (Prandtl lifting line, a0 = 2 pi)", "CL_alpha [1/rad]",
+         lifting_line_cl_alpha(8.0), r8],
+        ["taper 0.4, AR 8: Trefftz / near-field induced drag", "ratio", 1.0,
+         tap.CD_trefftz / tap.CD],
+        ["taper 0.4, AR 8: span efficiency CL^2/(pi AR CD_i)", "e", 1.0, tap.e_oswald],
+    ], columns=["case", "quantity", "reference", "vcwing.vlm"])
+    ver["difference [%]"] = 100 * (ver["vcwing.vlm"] / ver["reference"] - 1)
+    return ver
+
+
+# ------------------------------------------------------------------ Appendices A and E
+def figure_a_1_2():
+    """Figures A.1-A.2: the lattice with Tornado's fuselage plates (Sec. 3.2.1) in top,
+    side and front views, wing frame (x aft, y right, z up) [m]; red: the CG of Table D.1
+    (:func:`vcwing.vlm.report.three_view`)."""
+    axs = report.three_view(citation_v(fuselage="both"))
+    fig = axs[0].figure
+    for ax in axs:
+        ax.plot([], [], "C3o", ms=5, label="CG (Table D.1)")
+    axs[0].legend(fontsize=8, loc="upper right")
+    fig.suptitle("Figures A.1-A.2: the Citation V lattice with the fuselage plates")
+    fig.tight_layout()
+    return fig
+
+
+def three_view_summary() -> dict:
+    """Numbers for the Appendix A caption: panels per surface of the plated lattice and
+    the panel count of the default model."""
+    lat = vlm.build_lattice(citation_v(fuselage="both"))
+    return {"n_panels": lat.n_panels, "n_default": context().lat.n_panels,
+            "per_surface": {n: int(np.sum(lat.surface == i))
+                            for i, n in enumerate(lat.surface_names)}}
+
+
+def geometry_summary() -> dict:
+    """Counts of the values of ``data/citation_v.csv`` by confidence (H, M, L, A)."""
+    from vcwing import citation
+
+    g = citation.geometry_table()
+    conf = g["confidence"].value_counts().reindex(["H", "M", "L", "A"], fill_value=0)
+    return {"n": len(g), **{k: int(v) for k, v in conf.items()}}
+
+
+def planform_checks(ctx=None):
+    """Table A.1 (not in the dissertation): the decoded planform against the reference
+    geometry of Appendix C (Tables C.1-C.3), and a dict of the numbers for the prose."""
+    c = _ctx(ctx)
+    c1 = data.table("C.1").set_index("parameter")["value"]
+    c2 = data.table("C.2").set_index("parameter")["value"]
+    c3 = data.table("C.3").set_index("parameter")["value"]
+    w, ht, vt = (c.ac.surface(n) for n in ("wing", "htail", "vtail"))
+    st = c.lat.strips
+    sel = (st["surface"] == "wing") & (st["side"] == 1)
+    c_ymac = float(np.interp(c1["y_mac_w"], st["y"][sel], st["chord"][sel]))
+    le = w.stations()["le"]
+    x_le_ymac = float(np.interp(c1["y_mac_w"], le[:, 1], le[:, 0]))
+    hm, vm = ht.mac(), vt.mac()
+    rows = [
+        ("wing area, projected / in plane [m^2]", c1["S_w"],
+         f"{w.area:.3f} / {w.wetted_area:.3f}"),
+        ("wing span (in plane) [m]", c1["b_w"], f"{w.span:.3f}"),
+        ("wing tip chord [m] (Figure A.2 label)", 0.849, f"{w.tip_chord:.3f}"),
+        ("wing chord at y_mac [m]", c1["c_w"], f"{c_ymac:.3f}"),
+        ("wing geometric MAC [m]", c1["c_w"], f"{w.mac()['mac']:.3f}"),
+        ("wing leading edge x at y_mac [m]", c1["x_mac_w"], f"{x_le_ymac:.3f}"),
+        ("h-tail area, projected [m^2]", c2["S_h"], f"{ht.area:.3f}"),
+        ("h-tail span, in plane / projected [m]", c2["b_h"],
+         f"{ht.span:.3f} / {ht.span * math.cos(ht.partitions[0].dihedral):.3f}"),
+        ("h-tail geometric MAC [m]", c2["c_h"], f"{hm['mac']:.3f}"),
+        ("h-tail MAC spanwise station [m]", c2["y_mac_h"], f"{hm['y']:.3f}"),
+        ("fin area [m^2]", c3["S_v"], f"{vt.area:.3f}"),
+        ("fin geometric MAC [m]", c3["c_v"], f"{vm['mac']:.3f}"),
+        ("fin MAC height above its root, z_mac - z_apex [m]", c3["z_mac_v"] - vt.apex[2],
+         f"{vm['z'] - vt.apex[2]:.3f}"),
+        ("fin MAC leading edge x [m]", c3["x_mac_v"], f"{vm['x_le']:.3f}"),
+    ]
+    tab = pd.DataFrame(rows, columns=["quantity", "Appendix C", "decoded lattice"])
+    nums = {"c1": c1, "c2": c2, "c3": c3, "w": w, "ht": ht, "vt": vt, "hm": hm, "vm": vm,
+            "c_at_ymac": c_ymac}
+    return tab.set_index("quantity"), nums
+
+
+def table_e_1(ctx=None) -> pd.DataFrame:
+    """Table E.1 (not in the dissertation): coefficients of each surface at the Table 4.1
+    state (Eq E.1a-f analogue; CL, CD wind axes, moments body axes about the CG)."""
+    return report.surface_breakdown(_ctx(ctx).s41)
+
+
+def appendix_e_summary(ctx=None) -> dict:
+    """Numbers for the Appendix E prose: Trefftz-plane CDi/CL^2 and span efficiency of the
+    aircraft, aspect ratio; the fin's sideslip derivatives (Table 4.3c) and the position
+    [m] of its side force from its own moments (Eq E.10, E.13), against the quarter chord
+    of its MAC; the rest of the aircraft's Cl_beta; and the aileron yaw ratio
+    Cn_da / Cl_da, ours and published (Eq E.11, E.14)."""
+    c = _ctx(ctx)
+    Q = data.quoted
+    t43 = data.table("4.3").set_index("derivative")
+    db = table_4_3c()
+    fin = db.loc["vtail"]
+    cg = np.asarray(c.ac.cg)
+    vm = c.ac.surface("vtail").mac()
+    return {"k": c.s41.CD_trefftz / c.s41.CL ** 2, "e": c.s41.e_oswald,
+            "AR": c.ac.b ** 2 / c.ac.S, "fin": fin,
+            "z_ac": cg[2] + fin["Cl"] * c.ac.b / fin["CY"],
+            "x_ac": cg[0] - fin["Cn"] * c.ac.b / fin["CY"],
+            "x_ac_e": vm["x_le"] + Q("x_ac_frac").value * vm["mac"], "z_ac_e": vm["z"],
+            "Cl_beta_rest": db.loc["total", "Cl"] - fin["Cl"],
+            "ratio_pub": t43.loc["Cn_da", "published"] / t43.loc["Cl_da", "published"],
+            "ratio_ours": c.d41.loc["Cn", "delta_a"] / c.d41.loc["Cl", "delta_a"]}

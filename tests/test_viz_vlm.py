@@ -1,0 +1,66 @@
+"""Cheap checks of the Sec. 3.2.1 / 4.1 / Appendix A, E figure and table helpers."""
+
+import math
+
+import matplotlib
+import pytest
+
+matplotlib.use("Agg")
+
+from vcwing.viz import vlm as vv  # noqa: E402
+
+
+def test_lifting_line_limits_and_bad_input():
+    """Glauert's series: CL_alpha -> 2 pi as AR -> infinity; a rectangular wing lies just
+    below the elliptic value 2 pi AR / (AR + 2) (induced-drag factor tau > 0, a few %)."""
+    assert vv.lifting_line_cl_alpha(1e4) == pytest.approx(2 * math.pi, rel=2e-3)
+    ell = 2 * math.pi * 8 / 10
+    ll = vv.lifting_line_cl_alpha(8.0)
+    assert 0.95 * ell < ll < ell
+    with pytest.raises(ValueError, match="aspect_ratio"):
+        vv.lifting_line_cl_alpha(0.0)
+
+
+def _units(ax):
+    return "[" in ax.get_xlabel() and "[" in ax.get_ylabel()
+
+
+def test_figure_3_3_and_context():
+    """Figure 3.3 is captioned, has units on both axes; the context is cached and its
+    trim meets the lift requirement (Eq 4.1)."""
+    fig = vv.figure_3_3()
+    ax = fig.axes[0]
+    assert ax.get_title().startswith("Figure 3.3") and _units(ax)
+    c = vv.context()
+    assert vv.context() is c
+    assert c.tr.CL == pytest.approx(c.tr.CL_required, rel=1e-8)
+    matplotlib.pyplot.close(fig)
+
+
+def test_table_4_1_and_trim_summary():
+    """Table 4.1: the Tornado column through Eq 4.1 reproduces the published trim within
+    0.05 deg (the dissertation's own procedure); our miss equals the table difference."""
+    t = vv.table_4_1()
+    pub, tor = t["published (Table 4.1)"], t["Eq 4.1, Tornado column of Table 4.2"]
+    assert (pub - tor).abs().max() < 0.05
+    s = vv.trim_summary()
+    assert s["d_delta_e"] == pytest.approx(
+        t.loc["delta_e [deg]", "ours: VLM trim (Newton)"] - pub["delta_e [deg]"], abs=0.01)
+
+
+def test_figure_4_1_caption_units_and_loading():
+    """Figure 4.1 is captioned with units; the wing carries more than the aircraft
+    (the tail pushes down) and the inboard share of an elliptic loading is 60.9 %."""
+    fig = vv.figure_4_1()
+    assert fig._suptitle.get_text().startswith("Figure 4.1")
+    assert all(_units(ax) for ax in fig.axes)
+    ls = vv.loading_summary()
+    assert ls["CL_htail"] < 0 < ls["excess_pct"]
+    assert ls["inboard_elliptic"] == pytest.approx(0.609, abs=1e-3)
+    matplotlib.pyplot.close(fig)
+
+
+def test_table_3_2b_bertin_smith():
+    """The Bertin & Smith row of Table 3.2b reproduces the published 3.443 /rad."""
+    t = vv.table_3_2b()
+    assert abs(t["difference [%]"].iloc[0]) < 0.2
