@@ -47,21 +47,14 @@ _LINK_REL_FETCH = re.compile(r"""\brel\s*=\s*["'][^"']*(stylesheet|preload|icon|
                              r"""prefetch|preconnect|dns-prefetch)""", re.IGNORECASE)
 
 
-def plotly_js_source() -> Path:
-    import plotly
-
-    path = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
-    if not path.is_file():
-        raise ExtensionError(f"plotly.min.js not found in the plotly package: {path}")
-    return path
-
-
 def copy_plotly(app):
     if app.builder.format != "html":
         return
     dest = Path(app.outdir) / "_static" / Path(PLOTLY_JS).parent
     dest.mkdir(parents=True, exist_ok=True)
-    copy_asset_file(str(plotly_js_source()), str(dest))
+    from vcwing.interactive import plotly_js_path  # the plotly package's own plotly.min.js
+
+    copy_asset_file(str(plotly_js_path()), str(dest))
 
 
 def add_plotly_to_page(app, pagename, templatename, context, doctree):
