@@ -82,3 +82,11 @@ def test_table_g_symmetry_and_figure():
     fig = vr.figure_g()
     assert [ax.get_title() for ax in fig.axes] == ["Figure G.1", "Figure G.2", "Figure G.3"]
     plt.close(fig)
+
+
+def test_coupling_sensitivity_without_tails_is_wing_only():
+    # without tails the side force is the wing's alone: its coupling per unit roll is the
+    # same for both controls within 5 % (the wing's tilted lift scales with Cl)
+    t = vr.table_coupling_sensitivity({"no tails": dict(tails=False)})
+    assert t.loc["no tails", "non-wing side force, aileron [N]"] == pytest.approx(0, abs=1e-9)
+    assert t.loc["no tails", "CY κ_c/κ_a"] == pytest.approx(1.0, abs=0.05)

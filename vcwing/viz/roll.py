@@ -29,6 +29,7 @@ __all__ = [
     "smoothness_summary", "sweeps", "figure_vs_camber", "figure_5_6", "figure_5_7",
     "figure_5_8", "table_5_2c", "table_5_2d", "roll_summary", "table_5_2d_refinement",
     "table_5_2e", "table_5_2f", "table_coupling_deficits", "table_side_force",
+    "table_coupling_sensitivity", "COUPLING_CONFIGS",
     "table_5_2g", "table_5_2h", "figure_5_8a", "table_5_2i", "figure_5_8b",
     "roll_models", "table_5_2j", "figure_5_8c", "slider_laws", "figure_slider",
     "live_slider", "figure_g", "table_g", "design_summary", "performance_summary",
@@ -342,6 +343,40 @@ def table_side_force():
     sf.loc["total"] = sf.sum()
     sf["camber / aileron"] = sf["camber"] / sf["aileron"]
     return sf.round(3)
+
+
+COUPLING_CONFIGS = {
+    "book lattice (default)": {},
+    "single fin partition (Figure A.1)": dict(fin_split=False),
+    "with fuselage plates": dict(fuselage="both"),
+    "Tornado configuration (plates, single fin, printed mean line)": dict(
+        fuselage="both", fin_split=False, camber_form="printed"),
+    "no tails (wing and engine plate)": dict(tails=False),
+}
+
+
+def table_coupling_sensitivity(configs=None):
+    """Table 5.2e‴: the deficits of :func:`roll.coupling_deficits` (ours, and with
+    Table 4.3's Tornado Cl_da) and the coupling ratio kappa_c/kappa_a for lattice
+    configurations of :func:`vcwing.citation_v` (``configs``: label -> keyword arguments,
+    default :data:`COUPLING_CONFIGS`), at the Table 4.1 state (delta_e = 0 without tails).
+    Also the side force [N] the fin and tailplane add for each control."""
+    from vcwing import citation
+
+    c = context()
+    rows = {}
+    for label, kw in (COUPLING_CONFIGS if configs is None else configs).items():
+        st = c.state if kw.get("tails", True) else replace(c.state, delta_e=0.0)
+        d = roll.coupling_deficits(citation.citation_v(**kw), st)
+        tail = d.attrs["side_force_N"].drop(index=["wing"], errors="ignore").sum()
+        rows[label] = {
+            "Cn: % less": d.loc["Cn", "deficit_pct"], "CY: % less": d.loc["CY", "deficit_pct"],
+            "Cn: % less, Tornado Cl_δa": d.loc["Cn", "deficit_ref_aileron_pct"],
+            "CY: % less, Tornado Cl_δa": d.loc["CY", "deficit_ref_aileron_pct"],
+            "CY κ_c/κ_a": d.loc["CY", "kappa_ratio"],
+            "non-wing side force, aileron [N]": tail["aileron"],
+            "non-wing side force, camber [N]": tail["camber"]}
+    return pd.DataFrame(rows).T.round(2)
 
 
 def table_5_2f():
