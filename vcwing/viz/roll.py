@@ -490,12 +490,12 @@ def figure_5_8a():
         sl = roll.strip_loads(r, semispan=c.semi)
         ax[1].plot(sl["eta_pct"], sl["c_cl"], "o-", color=color, ms=2, label=label)
     ax[1].set_ylabel("spanwise load $c\\,c_l$ [m]")
-    for a in ax:
-        a.set_xlabel("y/(b/2) [%]")
-        a.grid(alpha=0.3)
-        a.legend(fontsize=7)
     fig.suptitle("Figure 5.8a (new): camber distributions at the 6 %c limit and their "
                  "spanwise loads")
+    for a in ax:
+        a.set(xlabel="y/(b/2) [%]")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
     fig.tight_layout()
     return fig
 
