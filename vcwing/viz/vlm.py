@@ -33,7 +33,7 @@ __all__ = [
     "LATERAL_VARIANTS", "table_4_3b", "table_4_3c", "lateral_summary", "figure_3_3",
     "solution_summary", "derivative_check", "lifting_line_cl_alpha", "table_3_2b",
     "figure_a_1_2", "three_view_summary", "geometry_summary", "planform_checks",
-    "table_e_1", "appendix_e_summary",
+    "table_e_1", "appendix_e_summary", "CN_BETA_VARIANTS", "table_4_3d",
 ]
 
 WAKE_X = (1.0, 0.0, 0.0)
@@ -591,3 +591,28 @@ def appendix_e_summary(ctx=None) -> dict:
             "Cl_beta_rest": db.loc["total", "Cl"] - fin["Cl"],
             "ratio_pub": t43.loc["Cn_da", "published"] / t43.loc["Cl_da", "published"],
             "ratio_ours": c.d41.loc["Cn", "delta_a"] / c.d41.loc["Cl", "delta_a"]}
+
+
+#: Table 4.3d: name -> citation_v keywords
+CN_BETA_VARIANTS = {
+    "default (no fuselage plates)": {},
+    "both plates (Sec. 3.2.1)": {"fuselage": "both"},
+    "both plates, vortex core 0.02 m": {"fuselage": "both", "vortex_core": 0.02},
+    "both plates, vortex core 0.05 m": {"fuselage": "both", "vortex_core": 0.05},
+}
+
+
+@lru_cache(maxsize=1)
+def table_4_3d(alphas_deg=(8.0, 9.6, 10.4, 12.0)) -> pd.DataFrame:
+    """Table 4.3d (not in the dissertation): Cn_beta [1/rad] of the
+    :data:`CN_BETA_VARIANTS` against alpha [deg] (delta_e of Table 4.1, 58 m/s, 1000 m):
+    without a core the vertical plate's trailing legs pass close to fin collocation
+    points at some alpha (near-singular jumps); a finite core smooths them."""
+    c = context()
+    out = {}
+    for name, kw in CN_BETA_VARIANTS.items():
+        ac = citation_v(**kw)
+        out[name] = {f"alpha = {a:g} deg": vlm.linearize(
+            ac, c.state41.with_(alpha=math.radians(a)), inputs=("beta",)).coef.loc["Cn", "beta"]
+            for a in alphas_deg}
+    return pd.DataFrame(out).T
