@@ -100,10 +100,20 @@ class Visit:
         self.page.on("pageerror", lambda exc: self.errors.append(str(exc)))
         self.page.on("response", self._response)
         self.page.goto(url, wait_until="networkidle", timeout=60_000)
-        # MathJax typesets asynchronously after loading: wait for it
-        self.page.evaluate("""async () => { if (window.MathJax && MathJax.startup &&
-                                                MathJax.startup.promise) {
-                                              await MathJax.startup.promise; } }""")
+        # MathJax typesets asynchronously after loading: wait for it (the check of
+        # test_images_plots_and_math_render reports a page where it never happens)
+        from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+        try:
+            self.page.wait_for_function(
+                """() => document.querySelectorAll('div.math, span.math').length === 0 ||
+                         document.querySelectorAll('mjx-container').length > 0""",
+                timeout=20_000)
+            self.page.evaluate("""async () => { if (window.MathJax && MathJax.startup &&
+                                                    MathJax.startup.promise) {
+                                                  await MathJax.startup.promise; } }""")
+        except PlaywrightTimeout:
+            pass
 
     def _route(self, route):
         u = urlsplit(route.request.url)
