@@ -2,7 +2,7 @@ format: jb-book
 root: book/intro
 parts:
   - caption: Chapters
-    numbered: true
+    numbered: false
     chapters:
       - file: notebooks/01_introduction
       - file: notebooks/02_methodology
