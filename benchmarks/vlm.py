@@ -16,7 +16,32 @@ not a dependency of vcwing.  BLAS is pinned to one thread for both codes
 (``OPENBLAS_NUM_THREADS=1``): the benchmark machine is shared and two-core, and
 multi-threaded OpenBLAS is slower there.
 
-Usage: ``python benchmarks/vlm.py [--quick] [--big]``.
+Usage (from the repository root; ``--quick``: small sizes only, ~10 s; the full run
+with ``--big`` takes about 5 min)::
+
+    .venv/bin/pip install aerosandbox          # benchmark only
+    .venv/bin/python benchmarks/vlm.py [--quick] [--big]
+
+Results (2026-12-13, shared 2-core machine, load average 2.4-3.3 from other jobs, so
+single timings scatter by +-30 %; two consecutive ``--big`` runs, times in s):
+
+==========================  ===========  ===========  =================
+Citation V, N panels        solve        derivatives  ratio (<= 1.3)
+==========================  ===========  ===========  =================
+658 (default lattice)       0.11 / 0.28  0.12 / 0.28  1.16 / 0.98
+1078                        0.23 / 0.41  0.27 / 0.55  1.19 / 1.35
+3598                        3.01 / 2.65  3.59 / 3.91  1.19 / 1.48
+6538                        12.2 / 10.9  16.5 / 11.7  1.35 / 1.08
+8000 (``--big``)            24.4 / 18.2  37.0 / 29.9  1.52 / 1.64
+==========================  ===========  ===========  =================
+
+Peak resident memory at N = 8000: 1.08 GB (solve), 1.56 GB (derivative set): target
+< 4 GB met.  Wing alone against AeroSandbox 4.2.10 ``VortexLatticeMethod`` on identical
+lattices: speed-up 1.7 / 1.9 at N = 400, 6.5 / 4.2 at N = 1000, 7.2 / 11.2 at N = 4000
+(target >= 6 at N ~ 4000: met); CL 0.9944 (ours) against 1.0119 (AeroSandbox, whose
+wake and force evaluation differ) at N = 4000.  The derivative-set ratio meets 1.3 up to
+N ~ 4000 in the quieter run but not at N = 8000 (1.5-1.6), where the extra right-hand
+sides and tangent products are memory-bound on this loaded machine.
 """
 
 from __future__ import annotations

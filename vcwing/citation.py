@@ -118,8 +118,11 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
         L in the geometry file) and, with them, the lattice shows artefacts that a body
         does not have: above alpha = 9 deg the wing's free-stream wake passes through the
         horizontal plate, and the vertical plate's wake sheet runs into the fin, shielding
-        it in sideslip.  The default therefore leaves them out (the wing's carry-through
-        partition stays); Sec. 4.1 of the book shows their effect.
+        it in sideslip.  A finite vortex core (``vortex_core``) removes the near-singular
+        jumps of that interaction with alpha but leaves the plated fin directionally
+        unstable, and the horizontal plate moves the trim elevator further from Table 4.1.
+        The default therefore leaves them out (the wing's carry-through partition stays);
+        Sec. 4.1 of the book shows their effect (Tables 4.1b, 4.3b, 4.3d).
     engine, tails : include the engine/pylon plate and the tails (Sec. 3.2.1 includes
         both; switch off for component build-ups).
     camber : NACA 230 mean line on the wing (False: flat plate wing).
