@@ -38,8 +38,8 @@ Citation V, N panels        solve        derivatives  ratio (<= 1.3)
 Peak resident memory at N = 8000: 1.08 GB (solve), 1.56 GB (derivative set): target
 < 4 GB met.  Wing alone against AeroSandbox 4.2.10 ``VortexLatticeMethod`` on identical
 lattices: speed-up 1.7 / 1.9 at N = 400, 6.5 / 4.2 at N = 1000, 7.2 / 11.2 at N = 4000
-(target >= 6 at N ~ 4000: met); CL 0.9944 (ours) against 1.0119 (AeroSandbox, whose
-wake and force evaluation differ) at N = 4000.  The derivative-set ratio meets 1.3 up to
+(target >= 6 at N ~ 4000: met); CL 0.9944 (ours) against 1.0119 (AeroSandbox) at N = 4000, a 1.8 %
+difference not investigated here.  The derivative-set ratio meets 1.3 up to
 N ~ 4000 in the quieter run but not at N = 8000 (1.5-1.6), where the extra right-hand
 sides and tangent products are memory-bound on this loaded machine.
 """
