@@ -74,6 +74,14 @@ def main(argv=None):
             h=1000.0, V_range=(1.0, hi), **kw), 3)
         print(f"stability_boundary({name}, 1-{hi:g} m/s, 300-point grid + brentq): "
               f"median {med:.3f} s")
+    from vcwing.viz import aeroelastic as va
+
+    va.live_figure(58.0)  # first call builds the shared context and imports plotly
+    speeds = iter(rng.uniform(20.0, 300.0, args.repeat))
+    med, worst = _timeit(lambda: va.live_figure(next(speeds)), args.repeat)
+    print(f"live slider redraw (viz.aeroelastic.live_figure, two models + plotly figure): "
+          f"median {1e3 * med:.1f} ms, worst {1e3 * worst:.1f} ms "
+          f"{'OK' if worst <= 0.05 else 'SLOW'} (goal 50 ms)")
 
 
 def rect_chords(aero):

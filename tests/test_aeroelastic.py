@@ -420,3 +420,21 @@ def test_lost_damping_signs_cannot_rescue_stability(pub_struct, pub_aero):
     for s1 in (1, -1):
         for s2 in (1, -1):
             assert not ae.is_stable(A_of(s1, s2)), (s1, s2)
+
+
+def test_cas_to_tas_isa():
+    """CAS -> TAS (V_MO conversion): identity at sea level; within 0.5 % of the
+    incompressible equivalent-airspeed estimate V sqrt(rho0/rho) at 1000 m (compressibility
+    of the pitot relation only, M ~ 0.46); bad input raises naming the parameter."""
+    v = 150.0
+    assert ae.cas_to_tas(v, 0.0) == pytest.approx(v, rel=1e-12)
+    eas = v * np.sqrt(isa(0.0).density / isa(1000.0).density)
+    assert ae.cas_to_tas(v, 1000.0) == pytest.approx(eas, rel=5e-3)
+    assert ae.cas_to_tas(v, 1000.0) < eas  # compressibility lowers TAS below the EAS estimate
+    assert ae.vmo_tas(1000.0) == pytest.approx(
+        ae.cas_to_tas(ae.CITATION_V_VMO["V_MO_kcas"] * 1852 / 3600, 1000.0))
+    assert "assumed" in ae.CITATION_V_VMO["status"]
+    with pytest.raises(ValueError, match="V_cas"):
+        ae.cas_to_tas(-1.0, 0.0)
+    with pytest.raises(ValueError, match="supersonic"):
+        ae.cas_to_tas(400.0, 0.0)

@@ -95,8 +95,8 @@ __all__ = [
     "aero_matrices", "system_matrices", "state_space", "eigenvalues", "modal_table",
     "is_stable", "verdict", "frequency_response", "bode_features", "speed_sweep",
     "stability_boundary", "slider_data", "slider_point", "vmo_tas", "with_inputs",
-    "table_5_3", "table_5_4", "CITATION_V_VMO", "approach_state", "bode_figure",
-    "sweep_figure",
+    "table_5_3", "table_5_4", "CITATION_V_VMO", "VMO_STATUS", "BODE_FEATURES", "cas_to_tas",
+    "approach_state",
 ]
 
 VARIANTS = ("printed", "published", "consistent")
@@ -814,20 +814,61 @@ def slider_data(variant="consistent", speeds=None, h=1000.0, *, damping=True, f_
                       np.array(mag))
 
 
+# The Bode features that Sec. 5.3 quotes (Figs 5.9-5.12), each as (quoted id in
+# data/quoted_values.csv, input, output, kind "peak"|"trough", damped): the comparison list
+# of the notebook and the scorecard.
+BODE_FEATURES = (
+    ("bode_undamped_peak_1", "alpha", "theta", "peak", False),
+    ("bode_undamped_peak_2", "alpha", "theta", "peak", False),
+    ("bode_undamped_trough_alpha", "alpha", "theta", "trough", False),
+    ("bode_damped_peak_alpha", "alpha", "w", "peak", True),
+    ("bode_damped_peak_alpha", "alpha", "theta", "peak", True),
+    ("bode_undamped_peak_1", "delta_c", "w", "peak", False),
+    ("bode_undamped_peak_2", "delta_c", "w", "peak", False),
+    ("bode_undamped_trough_dc_1", "delta_c", "theta", "trough", False),
+    ("bode_undamped_trough_dc_2", "delta_c", "w", "trough", False),
+    ("bode_damped_peak_dc", "delta_c", "w", "peak", True),
+    ("bode_damped_peak_dc", "delta_c", "theta", "peak", True),
+    ("bode_damped_trough_dc_1", "delta_c", "theta", "trough", True),
+    ("bode_damped_trough_dc_2", "delta_c", "w", "trough", True),
+)
+
+
 # ----------------------------------------------------------------------------- tables
+VMO_STATUS = ("assumed (recalled from FAA TCDS A22CE, not in the dissertation, not "
+              "verified offline)")
 CITATION_V_VMO = {
-    "V_MO_kcas": 292.0, "M_MO": 0.755,
-    "source": "ASSUMED: Cessna 560 Citation V limits as commonly quoted (FAA TCDS A22CE); "
-              "not verified offline and not given in the dissertation",
+    "V_MO_kcas": 292.0, "M_MO": 0.755, "status": VMO_STATUS,
+    "source": f"Cessna 560 Citation V maximum operating speed: {VMO_STATUS}",
 }
 
 
+def cas_to_tas(V_cas, h):
+    """True airspeed [m/s] of calibrated airspeed ``V_cas`` [m/s] at ISA altitude ``h`` [m]
+    (subsonic, vcwing.atmosphere.isa): the impact pressure of V_cas at sea level,
+    q_c = p0 [(1 + 0.2 (V_cas/a0)^2)^3.5 - 1], read at the ambient pressure p(h) gives the
+    Mach number M = sqrt(5 [(q_c/p + 1)^(2/7) - 1]) and TAS = M a(h) (isentropic pitot
+    relations, gamma = 1.4)."""
+    from vcwing.atmosphere import isa
+
+    V_cas = float(V_cas)
+    if not (math.isfinite(V_cas) and V_cas >= 0):
+        raise ValueError(f"V_cas = {V_cas!r} m/s must be finite and >= 0")
+    s0, sh = isa(0.0), isa(float(h))
+    qc = s0.pressure * ((1 + 0.2 * (V_cas / s0.speed_of_sound) ** 2) ** 3.5 - 1)
+    mach = math.sqrt(5 * ((qc / sh.pressure + 1) ** (2 / 7) - 1))
+    if mach >= 1:
+        raise ValueError(f"V_cas = {V_cas} m/s at h = {h} m is supersonic (M {mach:.3f}); "
+                         "the subsonic pitot relation needs M < 1")
+    return mach * sh.speed_of_sound
+
+
 def vmo_tas(h=1000.0) -> float:
-    """Maximum operating speed as true airspeed [m/s] at ``h`` (CITATION_V_VMO, assumed):
-    292 KCAS taken as equivalent airspeed (compressibility of the calibrated-to-equivalent
-    correction neglected, < 1 % below M 0.5), TAS = EAS sqrt(rho0/rho)."""
-    eas = CITATION_V_VMO["V_MO_kcas"] * 1852.0 / 3600.0
-    return eas * math.sqrt(_density(0.0) / _density(h))
+    """Maximum operating speed V_MO as true airspeed [m/s] at ``h`` [m]: the one number
+    ``CITATION_V_VMO["V_MO_kcas"]`` (292 KCAS, status :data:`VMO_STATUS`) converted with
+    :func:`cas_to_tas` (ISA, isentropic pitot relations).  The M_MO limit (0.755) is not
+    applied: below about 8 km V_MO is the binding limit."""
+    return cas_to_tas(CITATION_V_VMO["V_MO_kcas"] * 1852.0 / 3600.0, h)
 
 
 def table_5_3(aero=None) -> pd.DataFrame:
@@ -862,86 +903,3 @@ def table_5_4(aero=None) -> pd.DataFrame:
 def with_inputs(aero: AeroInputs, **changes) -> AeroInputs:
     """A copy of ``aero`` with fields replaced (e.g. a different a or strip slopes)."""
     return replace(aero, **changes)
-
-
-# ----------------------------------------------------------------------------- figures
-def bode_figure(systems: dict, inp="alpha", f_hz=None, *, features=None, title=""):
-    """Matplotlib Bode plot (magnitude [dB], phase [deg] against frequency [Hz], log axis)
-    of the w and theta responses to input ``inp`` ("alpha" or "delta_c") for each
-    ``{label: system}``; ``features`` (bode_features DataFrame) marks peaks and troughs of
-    the first system.  Magnitudes: w [m] and theta [rad] per unit input (rad or -)."""
-    import matplotlib.pyplot as plt
-
-    if inp not in ("alpha", "delta_c"):
-        raise ValueError(f"inp={inp!r}; valid: 'alpha', 'delta_c'")
-    j = 0 if inp == "alpha" else 1
-    f_hz = np.logspace(0, np.log10(200.0), 4000) if f_hz is None else np.asarray(f_hz)
-    fig, axes = plt.subplots(2, 2, figsize=(11, 5.5), sharex=True)
-    for k, (label, sys) in enumerate(systems.items()):
-        G = frequency_response(sys, f_hz)[:, j, :]
-        for i in range(2):
-            with np.errstate(divide="ignore"):
-                axes[0, i].semilogx(f_hz, 20 * np.log10(np.abs(G[i])), f"C{k}-", lw=1.2,
-                                    label=label)
-            axes[1, i].semilogx(f_hz, np.degrees(np.unwrap(np.angle(G[i]))), f"C{k}-",
-                                lw=1.2)
-    if features is not None:
-        for i, out in enumerate(("w", "theta")):
-            sel = features[(features.input == inp) & (features.output == out)]
-            for _, r in sel.iterrows():
-                axes[0, i].plot(r.f_Hz, r.magnitude_dB, "kv" if r.kind == "peak" else "k^",
-                                ms=5)
-                axes[0, i].annotate(f"{r.f_Hz:.1f}", (r.f_Hz, r.magnitude_dB),
-                                    textcoords="offset points", xytext=(3, 4), fontsize=7)
-    units = {"w": "m", "theta": "rad"}
-    iu = "rad" if inp == "alpha" else "-"
-    for i, out in enumerate(("w", "theta")):
-        axes[0, i].set_ylabel(f"|{out}/{inp}| [dB re 1 {units[out]}/{iu}]")
-        axes[1, i].set_ylabel("phase [deg]")
-        axes[1, i].set_xlabel("frequency [Hz]")
-        for ax in axes[:, i]:
-            ax.grid(alpha=0.3, which="both")
-    axes[0, 0].legend(fontsize=8)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    return fig
-
-
-def sweep_figure(sweeps: dict, *, title=""):
-    """Root locus (Im against Re [1/s]), V-g (damping ratio against V [m/s]) and V-f
-    (damped frequency [Hz] against V) for ``{label: speed_sweep DataFrame}``; V-g also
-    marks real roots (zeta = +1 stable, -1 divergent); V-f shows oscillatory modes only."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    for k, (label, sw) in enumerate(sweeps.items()):
-        osc = sw[sw.imag > 1e-6]
-        sc = axes[0].scatter(sw.real, sw.imag / (2 * np.pi), c=sw.V, s=4, cmap="viridis",
-                             marker="os^d"[k % 4], label=label)
-        for m in sorted(osc["mode"].unique()):
-            o = osc[osc["mode"] == m].sort_values("V")
-            axes[1].plot(o.V, o.zeta, f"C{k}.", ms=2)
-            axes[2].plot(o.V, o.f_d, f"C{k}.", ms=2)
-        real = sw[np.abs(sw.imag) <= 1e-6]
-        axes[1].plot(real.V, real.zeta, f"C{k}x", ms=2, alpha=0.5)
-        pre = f"{label}: " if len(sweeps) > 1 else ""
-        axes[1].plot([], [], f"C{k}o", label=f"{pre}oscillatory")
-        axes[1].plot([], [], f"C{k}x", label=f"{pre}real root (-1: divergent)")
-    fig.colorbar(sc, ax=axes[0], label="V [m/s]")
-    axes[0].axvline(0, color="k", lw=0.8)
-    axes[0].set_xlabel("Re λ [1/s]")
-    axes[0].set_ylabel("Im λ / 2π [Hz]")
-    axes[0].set_title("root locus")
-    axes[1].axhline(0, color="k", lw=0.8)
-    axes[1].set_xlabel("V [m/s]")
-    axes[1].set_ylabel("damping ratio ζ [-] (g ≈ 2ζ)")
-    axes[1].set_title("V-g")
-    axes[2].set_xlabel("V [m/s]")
-    axes[2].set_ylabel("frequency [Hz]")
-    axes[2].set_title("V-f")
-    axes[1].legend(fontsize=8)
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    return fig

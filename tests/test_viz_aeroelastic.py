@@ -1,0 +1,106 @@
+"""Cheap tests of vcwing.viz.aeroelastic: captions, units, and that the tables say what the
+core (vcwing.aeroelastic) says."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from vcwing import aeroelastic as ae  # noqa: E402
+from vcwing import data  # noqa: E402
+from vcwing.viz import aeroelastic as va  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def ctx():
+    return va.context()
+
+
+def _check_units(fig):
+    for ax in fig.axes:
+        if ax.get_label() == "<colorbar>":
+            continue
+        assert "[" in ax.get_xlabel() or not ax.get_xlabel(), ax.get_xlabel()
+        assert "[" in ax.get_ylabel() or not ax.get_ylabel(), ax.get_ylabel()
+
+
+@pytest.mark.parametrize("inp, damped", list(va.BODE_FIGURES))
+def test_bode_figures_numbered_with_units(ctx, inp, damped):
+    import matplotlib.pyplot as plt
+
+    fig = va.figure_bode(inp, damped, ctx)
+    assert fig._suptitle.get_text().startswith(f"Figure {va.BODE_FIGURES[inp, damped]}:")
+    _check_units(fig)
+    plt.close(fig)
+
+
+def test_new_figures_numbered_with_units(ctx):
+    import matplotlib.pyplot as plt
+
+    figs = {"5.13": va.figure_5_13(ctx), "5.14": va.figure_5_14(ctx),
+            "5.15": va.figure_consistent_bode("alpha", ctx),
+            "5.18": va.figure_sweep("published", ctx)}
+    for no, fig in figs.items():
+        assert fig._suptitle.get_text().startswith(f"Figure {no}"), no
+        _check_units(fig)
+        plt.close(fig)
+
+
+def test_bad_input_names_parameter(ctx):
+    with pytest.raises(ValueError, match="inp"):
+        va.figure_bode("beta", False, ctx)
+    with pytest.raises(ValueError, match="model"):
+        va.figure_sweep("nonsense", ctx)
+    with pytest.raises(ValueError, match="reading"):
+        va.reading_inputs("nonsense", ctx)
+
+
+def test_feature_table_against_published_and_core(ctx):
+    ft = va.table_bode_features(ctx)
+    assert len(ft) == len(va.QUOTED_FEATURES)
+    assert np.allclose(ft["published [Hz]"], [data.quoted(q).value for q, *_ in
+                                              va.QUOTED_FEATURES])
+    # the undamped resonances of the table are the eigenfrequencies of the core system
+    f = ae.modal_table(va.bode_systems("published", ctx)[False]).f_d.unique()
+    assert ft["published inputs [Hz]"].iloc[0] == pytest.approx(f.min(), rel=1e-3)
+    assert ft["published inputs [Hz]"].iloc[1] == pytest.approx(f.max(), rel=1e-3)
+    assert (ft["Δ [Hz]"].abs() / ft["published [Hz]"]).max() < 0.05  # within 5 %
+
+
+def test_sensitivity_baseline_equals_feature_table(ctx):
+    sens = va.table_bode_sensitivity(ctx)
+    ft = va.table_bode_features(ctx)
+    assert np.allclose(sens["baseline"].iloc[:-1], ft["Δ [Hz]"], atol=0.006)  # rounded
+    assert sens.loc["within 1 Hz [of 13]", "baseline"] == (ft["Δ [Hz]"].abs() <= 1).sum()
+    # the printed density differs from ISA by < 0.1 %: features move < 0.05 Hz
+    assert (sens["ρ = 1.112 (printed)"] - sens["baseline"]).iloc[:-1].abs().max() < 0.05
+
+
+def test_verdict_summary_matches_core(ctx):
+    vs = va.verdict_summary(ctx)
+    assert vs["worst"].real > 0  # the damped published system is unstable
+    assert ae.verdict(va.bode_systems("published", ctx)[True]) == "unstable"
+    assert vs["doubling_ms"] == pytest.approx(1000 * np.log(2) / vs["worst"].real)
+
+
+def test_divergence_check_closed_form(ctx):
+    dc = va.divergence_check(ctx)
+    assert dc["VD"] == pytest.approx(dc["VD_bracket"], rel=1e-6)
+
+
+def test_vmo_one_number_with_status(ctx):
+    v = va.vmo_summary(ctx)
+    assert "assumed" in v["status"] and "not verified offline" in v["status"]
+    assert v["tas"] == pytest.approx(ae.vmo_tas(ctx.h))
+    assert v["tas"] > v["cas"]  # TAS above CAS at 1000 m
+
+
+def test_slider_frames_and_live_figure(ctx):
+    fig = va.figure_slider(ctx)
+    steps = fig.layout.sliders[0].steps
+    assert len(steps) == len(va._slider_grid(ctx))
+    assert "Figure 5.22" in fig.layout.title.text
+    live = va.live_figure(ctx.V, ctx)
+    assert "Figure 5.22" in live.layout.title.text and "[Hz]" in live.layout.xaxis.title.text
