@@ -174,3 +174,37 @@ def test_bad_data_ref_raises(bad):
 def test_unknown_group_raises():
     with pytest.raises(ValueError, match="unknown scorecard group"):
         sc.scorecard(["nope"])
+
+
+def test_every_numeric_row_states_its_tolerance_basis(card):
+    num = card[card["data_ref"] != "claim"]
+    assert (num["tolerance_basis"].str.len() > 0).all()
+    html = sc.styled(num.head(3)).to_html()
+    assert num["tolerance_basis"].iloc[0] in html
+
+
+def test_issue_3_targets(card):
+    by = card.set_index("key")
+    cla = data.table("4.2").set_index("derivative").loc["CL_alpha", "tornado"]
+    assert by.loc["aero.CL_alpha", "tolerance"] == pytest.approx(sc.CLA_RTOL * cla)
+    assert sc.CLA_RTOL == 0.03 and "issue 3" in by.loc["aero.CL_alpha", "tolerance_basis"]
+    for key, tol in (("trim.alpha", 0.5), ("trim.delta_e", 2.0)):
+        assert by.loc[key, "tolerance"] == tol and "issue 3" in by.loc[key, "tolerance_basis"]
+
+
+def test_coupling_causes_carry_the_explaining_value(card):
+    """An explained roll/yaw/side-force deficit states the recomputed deficit (Tornado's
+    aileron, and for CY the wing alone) that lands within the tolerance."""
+    import re
+
+    by = card.set_index("key")
+    for key in ("roll.effectiveness_deficit", "roll.coupling_deficit_Cn",
+                "roll.coupling_deficit_CY"):
+        r = by.loc[key]
+        vals = [float(v) for v in re.findall(r"deficit(?: with Tornado's Cl_da)? is "
+                                             r"(-?\d+\.\d) %", r["cause"])]
+        assert vals, r["cause"]
+        if r["status"] == "differs, cause explained":
+            assert abs(vals[-1] - r["published"]) <= r["tolerance"], (key, vals)
+        else:
+            assert abs(vals[-1] - r["published"]) > r["tolerance"], (key, vals)

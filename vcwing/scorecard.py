@@ -20,6 +20,8 @@ Columns
 ``ours_consistent``   ours with the consistent model of the book (float or str)
 ``difference``        ours_dissertation - published [unit] (NaN for claims)
 ``tolerance``         the stated tolerance [unit] for "reproduced" (NaN for claims)
+``tolerance_basis``   where the tolerance comes from (e.g. "5 % lattice error, Sec. 4.1.2",
+                      "3 % target of issue 3"); shown beside it by :func:`styled`
 ``status``            one of :data:`STATUSES` (see below)
 ``cause``             one line: why ours_dissertation differs, or why it cannot be computed
 ``consistent``        one line: what the consistent model says
@@ -43,7 +45,9 @@ a formula (Table 5.2, delta_k limits); 0.5 % for the structural matrices (Table 
 5 % of the value for vortex-lattice results (Sec. 4.1.2: the discretization error "tends to
 a constant value of 5 %") and 5 percentage points for the errors of a lattice result
 against the published data (Table 4.2, 4.3 error column); 5 % for frequencies read from the
-log axes of Figures 5.9-5.12.
+log axes of Figures 5.9-5.12.  The targets of the book's VLM issue (issue 3) replace these
+where it states one: CL_alpha within 3 % of Tornado's 5.644 (:data:`CLA_RTOL`), the trim of
+Table 4.1 within 0.5 deg in alpha and 2 deg in delta_e (:data:`TRIM_TOL_DEG`).
 
 Groups (:data:`GROUPS`): each is an independent function returning its rows, so that each
 can be run and tested alone; a failing builder raises (it is a bug, not a result).
@@ -69,12 +73,17 @@ STATUSES = ("reproduced", "differs, cause explained", "differs, cause open",
             "not reproducible")
 COLUMNS = ("key", "section", "item", "source", "unit", "published", "ours_dissertation",
            "ours_consistent", "difference", "tolerance", "status", "cause", "consistent",
-           "consistent_agrees", "where", "data_ref")
+           "consistent_agrees", "where", "data_ref", "tolerance_basis")
 
 VLM_RTOL = 0.05     # Sec. 4.1.2: discretization error of the lattice, 5 %
 ERROR_TOL = 5.0     # the same 5 %, in percentage points, for errors against published data
 STRUCT_RTOL = 0.005
 BODE_RTOL = 0.05
+CLA_RTOL = 0.03     # issue 3: CL_alpha within 3 % of Tornado's (Table 4.2)
+TRIM_TOL_DEG = {"alpha": 0.5, "delta_e": 2.0}   # issue 3: trim of Table 4.1 [deg]
+_BASIS = {VLM_RTOL: "5 % lattice error (Sec. 4.1.2)",
+          STRUCT_RTOL: "0.5 % (structural matrices)",
+          CLA_RTOL: "3 % (target of issue 3)"}
 
 W_CAMBER = "3.2 Camber actuation"
 W_TRIM = "2.3 Flight state and trim"
@@ -107,6 +116,7 @@ class Row:
     consistent_agrees: object
     where: str
     data_ref: str
+    tolerance_basis: str = ""
 
 
 def _finite(v):
@@ -136,11 +146,30 @@ def published_value(ref: str):
     raise ValueError(f"data_ref {ref!r}: expected 'T<table>|<row>|<column>' or 'Q|<id>'")
 
 
+def _default_basis(pub, tol, rtol, unit):
+    """Where a tolerance comes from, in words (see the module docstring)."""
+    if rtol is not None:
+        return _BASIS.get(rtol, f"{100 * rtol:g} % of the published value")
+    if tol <= 1e-9:
+        return "exact"
+    if unit == "%" and tol == ERROR_TOL:
+        return "5 points: lattice error (Sec. 4.1.2)"
+    text = repr(float(pub))
+    digits = len(text.split(".")[1]) if "." in text and "e" not in text else 0
+    if digits and text.endswith(".0"):
+        digits = 0
+    if math.isclose(tol, 0.5 * 10.0 ** -digits):
+        return "half a unit of the last printed digit"
+    return f"± {tol:g} {unit}".rstrip()
+
+
 def _num(key, section, item, source, unit, ref, dis, con, tol, *, cause="", consistent="",
-         where="", open_cause=False, rtol=None):
+         where="", open_cause=False, rtol=None, basis=None):
     """A numeric row: published from ``ref``; status from |dis - published| <= tol.
-    ``rtol`` (instead of ``tol``) gives the tolerance as a fraction of |published|."""
+    ``rtol`` (instead of ``tol``) gives the tolerance as a fraction of |published|;
+    ``basis`` says where the tolerance comes from (default: from ``rtol``/``tol``)."""
     pub = published_value(ref)
+    basis = _default_basis(pub, tol, rtol, unit) if basis is None else basis
     if rtol is not None:
         tol = rtol * abs(pub)
     dis = float(dis) if _finite(dis) else np.nan
@@ -161,7 +190,7 @@ def _num(key, section, item, source, unit, ref, dis, con, tol, *, cause="", cons
     if agrees is None and not consistent:
         raise ValueError(f"scorecard row {key!r}: no consistent value and no note why")
     return Row(key, section, item, source, unit, pub, dis, con, diff, float(tol), status,
-               cause, consistent, agrees, where, ref)
+               cause, consistent, agrees, where, ref, basis)
 
 
 def _claim(key, section, item, source, claim, dis, con, dis_holds, con_holds, *, cause="",
@@ -355,14 +384,25 @@ def rows_trim():
                "(Sec. 4.1.3 itself quotes 10.38)")
     con_note = ("our lattice trim (Newton on Eq 4.1, {it} iterations): our model needs less "
                 "incidence and much less elevator (its Cm_de and Cm_alpha differ, Table 4.2)")
+    ta, tde = TRIM_TOL_DEG["alpha"], TRIM_TOL_DEG["delta_e"]
+    miss_a, miss_de = tv.alpha_deg - float(t["alpha_deg"]), tv.delta_e_deg - float(
+        t["delta_e_deg"])
+
+    def trim_note(miss, tol):
+        return (f"our lattice trim ({tv.iterations} Newton iterations on Eq 4.1) misses by "
+                f"{miss:+.2f} deg, {'within' if abs(miss) <= tol else 'outside'} the "
+                f"{tol:g} deg target: the trim elevator is set by the static margin, which "
+                "the unprinted sweeps and fuselage decide (Cm_alpha, Table 4.2; Sec. 4.1)")
+
     rows += [
         _num("trim.alpha", sec, "trim angle of attack", "Table 4.1, Sec. 6.2", "deg",
-             "T4.1|alpha_deg|value", a_t, tv.alpha_deg, 0.05, cause=cause_a.format(v=a_t),
-             consistent=con_note.format(it=tv.iterations), where=where),
+             "T4.1|alpha_deg|value", a_t, tv.alpha_deg, ta, cause=cause_a.format(v=a_t),
+             consistent=trim_note(miss_a, ta), where=where,
+             basis=f"{ta:g} deg (target of issue 3)"),
         _num("trim.delta_e", sec, "trim elevator deflection", "Table 4.1, Sec. 6.2", "deg",
-             "T4.1|delta_e_deg|value", de_t, tv.delta_e_deg, 0.05,
-             cause=cause_a.format(v=de_t), consistent=con_note.format(it=tv.iterations),
-             where=where),
+             "T4.1|delta_e_deg|value", de_t, tv.delta_e_deg, tde,
+             cause=cause_a.format(v=de_t), consistent=trim_note(miss_de, tde),
+             where=where, basis=f"{tde:g} deg (target of issue 3)"),
     ]
     st = tv.state
     for name, attr, unit, conv in (("beta_deg", "beta", "deg", math.degrees),
@@ -451,6 +491,43 @@ def _aero_value(model, name):
     return float(d.loc[c, inp])
 
 
+def _plates(aircraft):
+    """Names of Tornado's fuselage plates in a lattice (empty if none)."""
+    return [sf.name for sf in aircraft.surfaces if sf.name.startswith("fuselage")]
+
+
+@lru_cache(maxsize=None)
+def _cla_cause():
+    """Why CL_alpha misses Tornado's 5.644 (Table 4.2) by more than the 3 % target, in
+    words, from lattice solves: the dissertation's plated lattice over alpha = 8-10.5 deg
+    (the wing-root wake crosses the horizontal plate), the horizontal plate alone at its
+    own trim and the consistent model."""
+    from vcwing import citation, trim, vlm
+
+    tor = published_value("T4.2|CL_alpha|tornado")
+    ac, st = _model_state("dissertation")
+    grid = np.radians(np.arange(8.0, 10.51, 0.5))
+    lat = vlm.build_lattice(ac)
+    sweep = np.array([float(vlm.derivatives(ac, replace(st, alpha=float(a)),
+                                            lattice=lat).loc["CL", "alpha"]) for a in grid])
+    t = _t41()
+    hp = citation.citation_v(fuselage="horizontal")
+    tr = trim.level_flight(hp, float(t["m"]), float(t["V"]), float(t["h"]))
+    cla_hp = float(vlm.derivatives(hp, tr.state).loc["CL", "alpha"])
+    con = _aero_value("consistent", "CL_alpha")
+    plates = _plates(_aircraft("consistent"))
+    dis_txt = (f"with Tornado's fuselage plates the lattice's slope jumps with alpha "
+               f"({sweep.min():.2f}-{sweep.max():.2f} /rad over 8-10.5 deg, "
+               f"{_pct(_aero_value('dissertation', 'CL_alpha') / tor - 1):+.1f} % at the "
+               "Table 4.1 state) because the wing-root wake passes through the horizontal "
+               "plate (a lattice artefact, Sec. 4.1)")
+    con_txt = (f"{'with' if plates else 'without'} the fuselage plates, "
+               f"{_pct(con / tor - 1):+.1f} %; the horizontal plate alone at its own trim "
+               f"({tr.alpha_deg:.2f} deg) gives {_pct(cla_hp / tor - 1):+.1f} %: Tornado's "
+               "slope includes its fuselage plate's lift")
+    return dis_txt + "; " + con_txt, con_txt
+
+
 def rows_aerodynamics():
     """Tables 4.2 and 4.3 (Tornado column) and the quoted errors of Sec. 4.1 and 6.2, from
     our lattice (vcwing.vlm.derivatives): dissertation = Table 4.1 state, printed mean
@@ -459,25 +536,29 @@ def rows_aerodynamics():
 
     sec, where = "4.1 Aerodynamics", W_VLM
     rows = []
+    cla_cause, cla_con = _cla_cause()
     for tid, names in (("4.2", ("CL0", "CL_alpha", "CL_de", "Cm0", "Cm_alpha", "Cm_de")),
                        ("4.3", tuple(_T43))):
         t = data.table(tid).set_index("derivative")
         for n in names:
             unit = str(t.loc[n, "unit"])
             dis, con = _aero_value("dissertation", n), _aero_value("consistent", n)
-            cause = _AERO_CAUSES[n]
+            cause = cla_cause if n == "CL_alpha" else _AERO_CAUSES[n]
             if np.sign(dis) != np.sign(float(t.loc[n, "tornado"])):
                 cause = "opposite sign to Tornado's: " + cause
             rows.append(_num(
                 f"aero.{n}", sec, f"{n} (dissertation's Tornado model)", f"Table {tid}",
-                unit, f"T{tid}|{n}|tornado", dis, con, 0.0, rtol=VLM_RTOL, cause=cause,
-                consistent=f"{con:.4g} at our own trim", where=where))
+                unit, f"T{tid}|{n}|tornado", dis, con, 0.0,
+                rtol=CLA_RTOL if n == "CL_alpha" else VLM_RTOL, cause=cause,
+                consistent=f"{con:.4g} at our own trim" + (f" ({cla_con})" if n == "CL_alpha"
+                                                           else ""), where=where))
             pub = float(t.loc[n, "published"])
             e_d, e_c = _pct(dis / pub - 1), _pct(con / pub - 1)
             rows.append(_num(
                 f"aero.{n}_error", sec, f"{n}: model error against the published "
                 "(manufacturer) data", f"Table {tid}", "%", f"T{tid}|{n}|error", e_d, e_c,
-                ERROR_TOL, cause=cause, consistent=f"{e_c:+.1f} % at our own trim",
+                ERROR_TOL, cause=_AERO_CAUSES[n] if n == "CL_alpha" else cause,
+                consistent=f"{e_c:+.1f} % at our own trim",
                 where=where))
     rows.append(_num(
         "aero.CD0", sec, "CD0 (manufacturer; no Tornado value)", "Table 4.2", "-",
@@ -733,6 +814,50 @@ def _lift_area(r, semi):
     return float(np.trapezoid(sl["cl"], sl["eta_pct"]))
 
 
+@lru_cache(maxsize=None)
+def _coupling(model):
+    """:func:`vcwing.roll.coupling_deficits` of a model at its state, with its tails
+    (``"tails"``) and without them (``"wing"``: ``citation_v(tails=False)`` of the same
+    options, delta_e = 0), both against Table 4.3's Tornado aileron."""
+    from vcwing import citation, roll
+
+    ac, st = _model_state(model)
+    kw = {**AIRCRAFT_OPTIONS[model], "tails": False}
+    if model == "dissertation":
+        kw["fuselage"] = False       # the wing's own side force: no plates either
+    return {"tails": roll.coupling_deficits(ac, st, reference="tornado"),
+            "wing": roll.coupling_deficits(citation.citation_v(**kw),
+                                           replace(st, delta_e=0.0), reference="tornado")}
+
+
+def _coupling_cause(coef, target, tol):
+    """(cause text, explained?) of a roll/yaw/side-force deficit of the dissertation's
+    model, from :func:`vcwing.roll.coupling_deficits`: deficit = 1 - (Cl_c/Cl_a)
+    (kappa_c/kappa_a); replacing our aileron's Cl_da by Table 4.3's Tornado value leaves
+    the coupling ratio kappa_c/kappa_a; for CY, the tails' sidewash is removed too."""
+    d, w = _coupling("dissertation")["tails"], _coupling("dissertation")["wing"]
+    ratio = _aero_value("dissertation", "Cl_da") / published_value("T4.3|Cl_da|tornado")
+    ref = float(d.loc[coef, "deficit_ref_aileron_pct"])
+    aileron = (f"our aileron's Cl_da is {abs(_pct(ratio - 1)):.0f} % "
+               f"{'above' if ratio > 1 else 'below'} Tornado's (Table 4.3: "
+               f"{_AERO_CAUSES['Cl_da']}); with Tornado's Cl_da"
+               + ("" if coef == "Cl" else " and our coupling ratio") + f" the deficit is "
+               f"{ref:.1f} %")
+    if coef == "Cl":
+        return aileron, abs(ref - target) <= tol
+    kap = float(d.loc[coef, "kappa_ratio"])
+    text = (aileron + f" (coupling per unit roll kappa_c/kappa_a = {kap:.2f}, published "
+            f"{float(d.loc[coef, 'published_kappa_ratio']):.2f})")
+    if coef == "Cn" or abs(ref - target) <= tol:
+        return text, abs(ref - target) <= tol
+    ref_w = float(w.loc[coef, "deficit_ref_aileron_pct"])
+    return (text + "; the rest is the fin's and tailplane's sidewash side force, which "
+            "opposes the wing's tilted lift and is relatively larger for the tip-heavy camber "
+            f"load: on the wing alone (citation_v(tails=False, fuselage=False), delta_e = 0) "
+            f"the deficit with Tornado's Cl_da is {ref_w:.1f} %",
+            abs(ref_w - target) <= tol)
+
+
 def rows_roll():
     """Sec. 5.2: roll effectiveness (44 %), yaw/side-force coupling (40 %), Figure 5.5
     areas, the 6 %c-equivalent settings and the aileron span (vcwing.roll)."""
@@ -748,35 +873,26 @@ def rows_roll():
     q44 = published_value("Q|roll_effectiveness_deficit")
     q40 = published_value("Q|yaw_sideforce_coupling_deficit")
 
-    def rescaled(coef, name):
-        """The deficit with our aileron scaled to Tornado's effectiveness (Table 4.3)."""
-        ratio = _aero_value("dissertation", name) / published_value(f"T4.3|{name}|tornado")
-        return ratio, _pct(1 - (1 - deficit["dissertation"][coef] / 100) * ratio)
-
-    tol = {"Cl": VLM_RTOL * q44, "Cn": 5.0, "CY": 5.0}
-    for c, fig, qid, name in (("Cl", "5.6", "roll_effectiveness_deficit", "Cl_da"),
-                              ("Cn", "5.7", "yaw_sideforce_coupling_deficit", "Cn_da"),
-                              ("CY", "5.8", "yaw_sideforce_coupling_deficit", None)):
+    cpl = {m: _coupling(m) for m in s}
+    tol = {"Cl": VLM_RTOL * q44, "Cn": ERROR_TOL, "CY": ERROR_TOL}
+    basis = {"Cl": "5 % of the published (lattice error, Sec. 4.1.2)",
+             "Cn": "5 points: lattice error (Sec. 4.1.2)",
+             "CY": "5 points: lattice error (Sec. 4.1.2)"}
+    for c, fig, qid in (("Cl", "5.6", "roll_effectiveness_deficit"),
+                        ("Cn", "5.7", "yaw_sideforce_coupling_deficit"),
+                        ("CY", "5.8", "yaw_sideforce_coupling_deficit")):
         target = q44 if c == "Cl" else q40
-        if name is None:
-            cause, open_ = ("no Tornado CY_delta_a is printed to compare the aileron with; "
-                            "our lattice's aileron side force is small and sensitive to the "
-                            "fin-tail junction"), True
-        else:
-            ratio, resc = rescaled(c, name)
-            cause = (f"our aileron's {name} is {abs(_pct(ratio - 1)):.0f} % "
-                     f"{'above' if ratio > 1 else 'below'} Tornado's (Table 4.3: "
-                     f"{_AERO_CAUSES[name]}); with Tornado's aileron the deficit is "
-                     f"{resc:.1f} %")
-            open_ = abs(resc - target) > tol[c]
+        cause, explained = _coupling_cause(c, target, tol[c])
         what = ("rolling moment" if c == "Cl" else c)
+        con_ref = cpl["consistent"]["tails"].loc[c, "deficit_ref_aileron_pct"]
         rows.append(_num(
             f"roll.{'effectiveness_deficit' if c == 'Cl' else 'coupling_deficit_' + c}", sec,
             f"{what} of variable camber below the aileron's at equal maximum camber "
             f"({six:g} %c)", f"Sec. 5.2.2, 6.3, 6.4; Figure {fig}", "%", f"Q|{qid}",
             deficit["dissertation"][c], deficit["consistent"][c], tol[c], cause=cause,
-            open_cause=open_, consistent=f"{deficit['consistent'][c]:.1f} % per %c of "
-            "exact maximum camber", where=where))
+            open_cause=not explained, basis=basis[c],
+            consistent=f"{deficit['consistent'][c]:.1f} % per %c of exact maximum camber "
+                       f"({con_ref:.1f} % with Table 4.3's Tornado Cl_da)", where=where))
     semi = {m: _model_state(m)[0].b / 2 for m in s}
     area = {m: _pct(_lift_area(s[m]["c", 1], semi[m]) / _lift_area(s[m]["a", 1], semi[m])
                     - 1) for m in s}
@@ -932,7 +1048,7 @@ def rows_aeroelastic():
     for name, dis, con, cause in (
             ("a", t54["a"], t54["a"], ""), ("r", t54["r"], t54["r"], ""),
             ("CL_alpha", _aero_value("dissertation", "CL_alpha"), t54["CL_alpha"],
-             _AERO_CAUSES["CL_alpha"]),
+             _cla_cause()[0]),
             ("Cm_alpha", _aero_value("dissertation", "Cm_alpha"), t54["Cm_alpha"],
              _AERO_CAUSES["Cm_alpha"]),
             ("CL_dc", cdc_whole, cdc_half,
@@ -940,7 +1056,8 @@ def rows_aeroelastic():
              "lattice; the published value is a small non-linear residue")):
         rows.append(_num(
             f"ae.t54_{name}", sec, f"{name} ({pub54.loc[name, 'description']})", "Table 5.4",
-            str(pub54.loc[name, "unit"]), f"T5.4|{name}|value", dis, con, 0.0, rtol=VLM_RTOL,
+            str(pub54.loc[name, "unit"]), f"T5.4|{name}|value", dis, con, 0.0,
+            rtol=CLA_RTOL if name == "CL_alpha" else VLM_RTOL,
             cause=cause, consistent=("right wing's own camber lift on S_w" if name == "CL_dc"
                                      else "the book's default lattice at the Table 4.1 "
                                      "state"), where=where))
@@ -956,7 +1073,7 @@ def rows_aeroelastic():
         rows.append(_num(
             f"ae.{qid}_{out}_{inp}", sec, f"{'damped' if d else 'undamped'} {kind}, "
             f"{out}/{inp}", f"Figure {_FIG[inp, d]}, Sec. 5.3", "Hz", f"Q|{qid}", dis, con,
-            0.0, rtol=BODE_RTOL,
+            0.0, rtol=BODE_RTOL, basis="5 %: a line width on the log-frequency axes",
             cause="a few per cent, the width of a line on the log-frequency axes; no single "
                   "reading of the inputs closes all misses",
             consistent=("nearest feature of the consistent wing, which resonates at its "
@@ -1271,6 +1388,7 @@ def styled(card: pd.DataFrame, *, columns=("item", "source", "unit", "published"
                                            "where")):
     """A pandas Styler of ``card``: grouped by section (row index section / item) when it
     holds several sections, a plain table otherwise; numbers to 4 significant digits, the
+    tolerance followed by its basis (``tolerance_basis``) in parentheses, the
     status cell coloured, readable column labels; the HTML table has ``class="scorecard"``
     (for the browser tests)."""
     cols = list(columns)
@@ -1280,6 +1398,11 @@ def styled(card: pd.DataFrame, *, columns=("item", "source", "unit", "published"
         df.index.names = [None, None]
     else:
         df = card[cols].reset_index(drop=True)
+    if "tolerance" in df.columns and "tolerance_basis" in card.columns:
+        df = df.copy()
+        df["tolerance"] = [_fmt(t) if not b else f"{_fmt(t)} ({b})"
+                           for t, b in zip(df["tolerance"], card["tolerance_basis"],
+                                           strict=True)]
     num = [c for c in ("published", "ours_dissertation", "ours_consistent", "difference",
                        "tolerance") if c in df.columns]
     st = df.style.format(_fmt, subset=num)
