@@ -31,7 +31,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.linalg import lu_solve
 
 from ..geometry import Aircraft
 from . import influence
@@ -98,13 +97,28 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
     check_controls(aircraft, state)
     lat = lattice if lattice is not None else build_lattice(aircraft)
     dk = strip_delta_k(aircraft, lat, state.delta_c, delta_k)
-    sys_ = _system(aircraft, lat, state, dk, tangents=True, prandtl_glauert=prandtl_glauert,
-                   wake=wake)
+    # normal rotations first (O(N)): only the rows whose normals turn need tangent rows
+    dth = {name: _dtheta(aircraft, lat, state, dk, name)
+           for name in inputs if name in _THETA_INPUTS}
+    if camber:
+        idx = camber_strips(lat)
+        dth_k = (panel_angles(aircraft, lat, state, dk + _H)
+                 - panel_angles(aircraft, lat, state, dk - _H)) / (2 * _H)
+        on = np.isin(lat.strip, idx)
+        dth_k[~on] = 0.0
+    need = np.zeros(lat.n_panels, bool)
+    for d in [*dth.values(), *([dth_k] if camber else [])]:
+        need |= d != 0.0
+    sys_ = _system(aircraft, lat, state, dk, tangents=need if need.any() else False,
+                   prandtl_glauert=prandtl_glauert, wake=wake)
     free_wake = wake is None
     cg = np.asarray(aircraft.cg, float)
     onC = onset(state, cg, lat.C)
-    gamma = lu_solve(sys_.lu, -np.einsum("ij,ij->i", onC, sys_.n), check_finite=False)
-    vt = sys_.T @ gamma + np.einsum("ij,ij->i", onC, sys_.t)
+    gamma = sys_.solve(-np.einsum("ij,ij->i", onC, sys_.n))
+    vt = np.zeros(lat.n_panels)
+    if need.any():
+        vt = sys_.T @ gamma
+        vt[need] += np.einsum("ij,ij->i", onC[need], sys_.t[need])
     V, a, b = state.V, state.alpha, state.beta
     rhs, dOM, names = [], [], []
     zeros_M = np.zeros_like(lat.M)
@@ -137,23 +151,18 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
             rhs.append(-np.einsum("ij,ij->i", -np.cross(dw, lat.C - cg), sys_.n))
             dOM.append(-np.cross(dw, lat.M - cg))
         else:
-            rhs.append(-vt * _dtheta(aircraft, lat, state, dk, name))
+            rhs.append(-vt * dth[name])
             dOM.append(zeros_M)
         names.append(name)
     if camber:
-        idx = camber_strips(lat)
-        tp = panel_angles(aircraft, lat, state, dk + _H)
-        tm = panel_angles(aircraft, lat, state, dk - _H)
-        dth = (tp - tm) / (2 * _H)
-        on = np.isin(lat.strip, idx)
         col = np.searchsorted(idx, lat.strip[on])
         R = np.zeros((lat.n_panels, idx.size))
-        R[np.flatnonzero(on), col] = -(vt * dth)[on]
+        R[np.flatnonzero(on), col] = -(vt * dth_k)[on]
         rhs.extend(R.T)
         dOM.extend([zeros_M] * idx.size)
         names.extend(f"dk_{j}" for j in range(idx.size))
     RHS = np.column_stack(rhs) if rhs else np.zeros((lat.n_panels, 0))
-    dG = lu_solve(sys_.lu, RHS, check_finite=False)
+    dG = sys_.solve(RHS)
     sol, vind, vtot0 = _finish(aircraft, state, lat, sys_, gamma, dk, extra=dG)
     k = len(names)
     rho = state.density

@@ -407,11 +407,19 @@ def induced_at_bound(lat, G, u, *, xscale=1.0, chunk=CHUNK):
 
 def influence_nt(lat, theta, u, *, xscale=1.0, chunk=CHUNK, tangents=False):
     """Influence matrix ``A`` (normals n = cos(theta) n0 + sin(theta) x at the
-    collocation points) and, with ``tangents``, a lazy ``T`` (tangents t = dn/dtheta) for
-    ``T @ g``.  Both come from the two projections of the induced velocity on n0 and x,
-    which serve the mirror images too (M n0 of an image panel is n0 of its pair), so the
-    tangents cost no extra kernel work."""
+    collocation points) and, with ``tangents``, ``T`` (tangents t = dn/dtheta) as an
+    object for ``T @ g``.  ``tangents``: False, True (all rows) or a boolean mask of the
+    rows wanted (``T @ g`` is zero elsewhere; the derivatives need the rows whose normals
+    turn with some input only).  Both come from the two projections of the induced
+    velocity on n0 and x, which serve the mirror images too (M n0 of an image panel is n0
+    of its pair), so the tangents cost no extra kernel work; ``A`` and the tangent rows are
+    written chunk by chunk in the same pass (no full projection matrices are kept)."""
     c, s = np.cos(theta), np.sin(theta)
+    N = lat.n_panels
+    want = None
+    if tangents is not False and tangents is not None:
+        want = (np.ones(N, bool) if tangents is True
+                else np.asarray(tangents, bool).reshape(N))
     sym = _symmetric(lat, lat.C, u)
     if sym is not None:
         K, pair, img, sign = sym
@@ -419,55 +427,55 @@ def influence_nt(lat, theta, u, *, xscale=1.0, chunk=CHUNK, tangents=False):
             sym = None
     if sym is None:
         n = c[:, None] * lat.n0 + s[:, None] * lat.t0
-        t = c[:, None] * lat.t0 - s[:, None] * lat.n0
-        mats = normal_wash(lat, lat.C, [n, t] if tangents else [n], u, xscale=xscale,
-                           chunk=chunk, lazy=[False, True] if tangents else [False])
-        return mats[0], (mats[1] if tangents else None)
-    N = lat.n_panels
-    P0 = np.empty((len(K), N))
-    P1 = np.empty((len(K), N))
+        if want is None:
+            return normal_wash(lat, lat.C, [n], u, xscale=xscale, chunk=chunk)[0], None
+        rows_t = np.flatnonzero(want)
+        t = (c[:, None] * lat.t0 - s[:, None] * lat.n0)[rows_t]
+        A = normal_wash(lat, lat.C, [n], u, xscale=xscale, chunk=chunk)[0]
+        Tr = (normal_wash(lat, lat.C[rows_t], [t], u, xscale=xscale, chunk=chunk)[0]
+              if rows_t.size else np.zeros((0, N)))
+        return A, _RowsDot(N, rows_t, Tr)
+    A = np.empty((N, N))
+    is_pair = ~lat.centre[K]
+    pos = np.cumsum(is_pair) - 1
+    if want is not None:
+        rows_t = np.flatnonzero(want)
+        slot = np.full(N, -1)
+        slot[rows_t] = np.arange(rows_t.size)
+        Tr = np.empty((rows_t.size, N))
     xh = np.tile([1.0, 0.0, 0.0], (len(K), 1))
     for rows, (a, b) in blocks(lat, lat.C[K], u, dirs=[lat.n0[K], xh], xscale=xscale,
                                chunk=chunk):
-        P0[rows] = a
-        P1[rows] = b
-    A = np.empty((N, N))
-    cK, sK = c[K][:, None], s[K][:, None]
-    step = max(1, chunk // N)
-    for r0 in range(0, len(K), step):
-        r = slice(r0, r0 + step)
-        A[K[r]] = cK[r] * P0[r] + sK[r] * P1[r]
-    is_pair = ~lat.centre[K]
-    rows_p = np.flatnonzero(is_pair)
-    ci, si = c[img][:, None], s[img][:, None]
-    for r0 in range(0, len(rows_p), step):
-        r = slice(r0, r0 + step)
-        rp = rows_p[r]
-        blk = ci[r] * np.take(P0[rp], lat.mirror, axis=1)
-        blk += si[r] * np.take(P1[rp], lat.mirror, axis=1)
-        blk *= sign
-        A[img[r]] = blk
-    if not tangents:
+        rk = K[rows]
+        ck, sk = c[rk][:, None], s[rk][:, None]
+        A[rk] = ck * a + sk * b
+        sel = is_pair[rows]
+        ri = img[pos[rows][sel]]
+        a_m = np.take(a[sel], lat.mirror, axis=1)
+        a_m *= sign
+        b_m = np.take(b[sel], lat.mirror, axis=1)
+        b_m *= sign
+        ci, si = c[ri][:, None], s[ri][:, None]
+        A[ri] = ci * a_m + si * b_m
+        if want is not None:
+            w = want[rk]
+            Tr[slot[rk[w]]] = ck[w] * b[w] - sk[w] * a[w]
+            w = want[ri]
+            Tr[slot[ri[w]]] = ci[w] * b_m[w] - si[w] * a_m[w]
+    if want is None:
         return A, None
-    return A, _LazyTangent(N, K, rows_p, img, c, s, P0, P1, lat.mirror, sign)
+    return A, _RowsDot(N, rows_t, Tr)
 
 
-class _LazyTangent:
-    """``T @ g`` for T[i, j] = w_j(C_i) . t_i from the n0/x projections of the computed
-    rows (see :func:`influence_nt`)."""
+class _RowsDot:
+    """``T @ g`` for a matrix stored as its rows ``rows`` only (zero elsewhere)."""
 
-    def __init__(self, n, K, rows_p, img, c, s, P0, P1, mirror, sign):
-        self.n, self.K, self.rows_p, self.img = n, K, rows_p, img
-        self.c, self.s, self.P0, self.P1 = c, s, P0, P1
-        self.mirror, self.sign = mirror, sign
+    def __init__(self, n, rows, mat):
+        self.n, self.rows, self.mat = n, rows, mat
 
     def __matmul__(self, g):
         g = np.asarray(g, float)
-        out = np.empty(self.n)
-        K, img = self.K, self.img
-        out[K] = self.c[K] * (self.P1 @ g) - self.s[K] * (self.P0 @ g)
-        gm = (self.sign * g)[self.mirror]
-        P1g = self.P1[self.rows_p] @ gm
-        P0g = self.P0[self.rows_p] @ gm
-        out[img] = self.c[img] * P1g - self.s[img] * P0g
+        out = np.zeros((self.n,) + g.shape[1:])
+        if self.rows.size:
+            out[self.rows] = self.mat @ g
         return out

@@ -169,6 +169,12 @@ class _System:
     T: np.ndarray | None
     lu: tuple
 
+    def solve(self, rhs):
+        """A^-1 rhs (rhs (N,) or (N, k)): the factorization is that of A^T (the
+        C-ordered A seen as Fortran-ordered, factored in place without a copy), so the
+        solve is the transposed one."""
+        return lu_solve(self.lu, rhs, trans=1, check_finite=False)
+
 
 def _system(aircraft, lat, state, strip_dk, *, tangents, prandtl_glauert, wake=None):
     theta = panel_angles(aircraft, lat, state, strip_dk)
@@ -181,7 +187,9 @@ def _system(aircraft, lat, state, strip_dk, *, tangents, prandtl_glauert, wake=N
             raise ValueError(f"Prandtl-Glauert correction needs Mach < 0.7, got {M:.3f}")
         xscale = 1.0 / math.sqrt(1.0 - M * M)
     A, T = influence.influence_nt(lat, theta, u, xscale=xscale, tangents=tangents)
-    lu = lu_factor(A, overwrite_a=True, check_finite=False)  # A is not needed afterwards
+    # A.T is Fortran-contiguous: LAPACK factors it in place (no N^2 copy; A is not
+    # needed afterwards), and _System.solve solves the transposed system
+    lu = lu_factor(A.T, overwrite_a=True, check_finite=False)
     del A
     return _System(lat, u, xscale, n, t, None, T, lu)
 
@@ -307,7 +315,7 @@ def solve(aircraft: Aircraft, state: FlightState, delta_k=None, *,
     sys_ = _system(aircraft, lat, state, dk, tangents=False,
                    prandtl_glauert=prandtl_glauert, wake=wake)
     rhs = -np.einsum("ij,ij->i", onset(state, aircraft.cg, lat.C), sys_.n)
-    gamma = lu_solve(sys_.lu, rhs, check_finite=False)
+    gamma = sys_.solve(rhs)
     return _finish(aircraft, state, lat, sys_, gamma, dk)
 
 
