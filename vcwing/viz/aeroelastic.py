@@ -367,6 +367,17 @@ def reading_inputs(reading, ctx=None):
     raise ValueError(f"reading={reading!r}; valid: {', '.join(READINGS)}")
 
 
+@lru_cache(maxsize=16)
+def _reading_freqs(S_w, c_ref, semispan):
+    """Nearest feature [Hz] to each published one, published variant with the published
+    inputs but S_w [m^2] (density factor folded in), c_ref [m] and semispan [m] replaced."""
+    ctx = context()
+    aero = ae.with_inputs(ctx.pub_aero, S_w=S_w, c_ref=c_ref, semispan=semispan)
+    return _feature_freqs({d: ae.bode_features(
+        ae.state_space(ctx.V, ctx.h, variant="published", damping=bool(d),
+                       structure=ctx.pub_struct, aero=aero), F_FINE) for d in (0, 1)})
+
+
 def table_bode_sensitivity(ctx=None) -> pd.DataFrame:
     """Feature miss [Hz] (ours - published) of the published variant for each of
     :data:`READINGS`; a density factor is applied as q S_w scaling (every aerodynamic term of
@@ -376,11 +387,7 @@ def table_bode_sensitivity(ctx=None) -> pd.DataFrame:
     cols = {}
     for name in READINGS:
         aero, fr = reading_inputs(name, ctx)
-        aero = ae.with_inputs(aero, S_w=aero.S_w * fr)
-        feat = {d: ae.bode_features(ae.state_space(ctx.V, ctx.h, variant="published",
-                                                   damping=bool(d), structure=ctx.pub_struct,
-                                                   aero=aero), F_FINE) for d in (0, 1)}
-        cols[name] = _feature_freqs(feat) - pub
+        cols[name] = _reading_freqs(aero.S_w * fr, aero.c_ref, aero.semispan) - pub
     idx = [f"Fig {BODE_FIGURES[i, d]} {o}/{i} {k} ({data.quoted(q).value:g} Hz)"
            for q, i, o, k, d in QUOTED_FEATURES]
     df = pd.DataFrame(cols, index=idx).round(2)
