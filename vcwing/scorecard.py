@@ -461,7 +461,7 @@ _AERO_CAUSES = {
            "assumed)",
     "CL_alpha": "Tornado's slope includes the lift of its horizontal fuselage plate",
     "CL_de": "elevator chord 0.295 c on the tail geometry of Appendix A; both lattices give "
-             "about three times the published value",
+             "about three times the manufacturer's value",
     "Cm_alpha": "the static margin depends on geometry the dissertation does not print "
                 "(leading-edge sweeps of wing and tail) and on the wake model",
     "Cm_de": "tail arm and elevator geometry of Appendix A (tail sweep not printed)",
@@ -588,7 +588,7 @@ def rows_aerodynamics():
     rows.append(_num(
         "aero.CL_curve_error", sec, "|error| of the lift-curve slope against the published data",
         "Sec. 4.1.3, 6.2", "%", "Q|CL_curve_error", dis, con, 0.5,
-        cause=_AERO_CAUSES["CL_alpha"], consistent=f"{con:.1f} %", where=where))
+        cause=_cla_cause()[0], consistent=f"{con:.1f} %", where=where))
     clmax = published_value("Q|CLmax_23012")
     peak = {m: float(_derivatives(m)[0].attrs["solution"].strips.query("surface == 'wing'")
                      ["cl"].max()) for m in ("dissertation", "consistent")}
@@ -935,8 +935,10 @@ def rows_roll():
         "roll.delta_c_at_limit", sec, f"camber actuation for {six:g} %c maximum camber",
         "Sec. 5.2, 6.3", "-", "Q|delta_c_at_limit", cb.delta_k_limits(form="printed")[1],
         cb.delta_k_limits(form="standard")[1], 0.005,
-        cause="printed, sampled limit 2.2345 rounded to 2.25", consistent="2.2626 with the "
-        "standard mean line", where=W_CAMBER))
+        cause=f"the printed, sampled limit {cb.delta_k_limits(form='printed')[1]:.4f} "
+              f"rounded to {_q('delta_c_at_limit')}",
+        consistent=f"{cb.delta_k_limits(form='standard')[1]:.4f} with the standard mean line",
+        where=W_CAMBER))
     d22 = math.radians(published_value("Q|delta_a_max_deg"))
     z22 = 100 * float(cb.max_camber(0.0, form="printed", method="sampled", flap_hinge=ca,
                                     flap_delta=d22).value)
@@ -1130,6 +1132,17 @@ def _boundary_text(sb):
     return "; ".join(parts)
 
 
+def _margin_text(sb, vmo):
+    """The lowest instability onset of a boundary search against V_MO [m/s TAS]."""
+    onset = [v for v, what, _kind, _f in sb.crossings if what != "recovery"]
+    if sb.unstable_at_min:
+        return f"unstable already at {sb.V_range[0]:g} m/s"
+    if not onset:
+        return f"no instability up to {sb.V_range[1]:g} m/s (V_MO = {vmo:.0f} m/s TAS, assumed)"
+    return (f"first instability at {min(onset):.0f} m/s, {min(onset) / vmo:.1f} times "
+            f"V_MO = {vmo:.0f} m/s TAS (assumed)")
+
+
 def _stable_at(model, V, h):
     """Asymptotic stability of an aeroelastic model at speed V [m/s], altitude h [m]."""
     from vcwing import aeroelastic as ae
@@ -1183,21 +1196,28 @@ def rows_future_work():
     sb = _boundaries()
     V_app, h_app = _approach()
     ok = {k: _stable_at(k, V_app, h_app) for k in sb}
+    onset = [v for v, what, _kind, _f in sb["published"].crossings
+             if what != "recovery" and v <= V_app]
+    unstable_pub = (f"the published variant is unstable at {V_app:g} m/s"
+                    + (f" (instability from {max(onset):.1f} m/s, "
+                       f"{_pct(max(onset) / V_app):.0f} % of the approach speed)" if onset
+                       else ""))
     rows.append(_claim(
         "future.boundary", sec, "no aeroelastic instability at the approach speed "
         "(quasi-steady model)", "Sec. 3.3, 6.1; speed sweep asked for in Sec. 6.5",
         "instabilities will not be present at approach", _boundary_text(sb["published"]),
         _boundary_text(sb["consistent"]), ok["published"], ok["consistent"],
-        cause="the published variant flutters at a few per cent of the approach speed",
-        consistent="quasi-steady consistent model: weakly unstable pitch mode at every speed",
+        cause=unstable_pub,
+        consistent=f"quasi-steady consistent model: "
+                   f"{'stable' if ok['consistent'] else 'unstable'} at {V_app:g} m/s",
         where=W_FLUTTER))
     rows.append(_claim(
         "future.boundary_am", sec, "no aeroelastic instability at the approach speed "
         "(consistent model with apparent mass)", "Sec. 3.3, 6.1, 6.5",
         "instabilities will not be present at approach", _boundary_text(sb["published"]),
         _boundary_text(sb["consistent_am"]), ok["published"], ok["consistent_am"],
-        cause="the published variant flutters at a few per cent of the approach speed",
-        consistent=f"boundaries far above V_MO = {ae.vmo_tas(h_app):.0f} m/s TAS (assumed)",
+        cause=unstable_pub,
+        consistent=_margin_text(sb["consistent_am"], ae.vmo_tas(h_app)),
         where=W_FLUTTER))
     # better camber distribution: the aileron-span plateau of Sec. 5.2.2 / 6.5
     gain, txt = {}, {}
