@@ -398,11 +398,11 @@ def rows_trim():
         _num("trim.alpha", sec, "trim angle of attack", "Table 4.1, Sec. 6.2", "deg",
              "T4.1|alpha_deg|value", a_t, tv.alpha_deg, ta, cause=cause_a.format(v=a_t),
              consistent=trim_note(miss_a, ta), where=where,
-             basis=f"{ta:g} deg (target of issue 3)"),
+             basis="target of issue 3"),
         _num("trim.delta_e", sec, "trim elevator deflection", "Table 4.1, Sec. 6.2", "deg",
              "T4.1|delta_e_deg|value", de_t, tv.delta_e_deg, tde,
              cause=cause_a.format(v=de_t), consistent=trim_note(miss_de, tde),
-             where=where, basis=f"{tde:g} deg (target of issue 3)"),
+             where=where, basis="target of issue 3"),
     ]
     st = tv.state
     for name, attr, unit, conv in (("beta_deg", "beta", "deg", math.degrees),
@@ -1420,7 +1420,7 @@ def styled(card: pd.DataFrame, *, columns=("item", "source", "unit", "published"
         df = card[cols].reset_index(drop=True)
     if "tolerance" in df.columns and "tolerance_basis" in card.columns:
         df = df.copy()
-        df["tolerance"] = [_fmt(t) if not b else f"{_fmt(t)} ({b})"
+        df["tolerance"] = [_fmt(t) if not b or b.startswith("±") else f"{_fmt(t)} ({b})"
                            for t, b in zip(df["tolerance"], card["tolerance_basis"],
                                            strict=True)]
     num = [c for c in ("published", "ours_dissertation", "ours_consistent", "difference",
