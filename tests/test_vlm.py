@@ -129,7 +129,13 @@ def test_mirror_influence_and_tangents_match_direct():
     lat = vlm.build_lattice(vcwing.citation_v(span_factor=0.5, chord_factor=0.5))
     rng = np.random.default_rng(1)
     theta = rng.normal(scale=0.2, size=lat.n_panels)  # asymmetric normals
-    u = np.array([math.cos(0.15), 0.0, math.sin(0.15)])
+    theta[::7] += 1.3  # |sin| > |cos|: the tangent rows keep the n0 projection
+    for u in (np.array([math.cos(0.15), 0.0, math.sin(0.15)]),  # mirror shortcut
+              np.array([math.cos(0.15), 0.1, math.sin(0.15)]) / math.sqrt(1.01)):
+        _check_influence_nt(influence, lat, theta, u, rng)
+
+
+def _check_influence_nt(influence, lat, theta, u, rng):
     A, T = influence.influence_nt(lat, theta, u, tangents=True)
     c, s = np.cos(theta)[:, None], np.sin(theta)[:, None]
     n, t = c * lat.n0 + s * lat.t0, c * lat.t0 - s * lat.n0
@@ -137,7 +143,12 @@ def test_mirror_influence_and_tangents_match_direct():
     Tn = np.vstack([v[0] for _, v in influence.blocks(lat, lat.C, u, dirs=[t])])
     assert np.allclose(A, An, rtol=1e-12, atol=1e-12)
     g = rng.normal(size=lat.n_panels)
-    assert np.allclose(T @ g, Tn @ g, rtol=1e-10, atol=1e-10)
+    assert np.allclose(T.dot(g, A @ g), Tn @ g, rtol=1e-10, atol=1e-10)
+    mask = rng.random(lat.n_panels) < 0.3  # stored rows only
+    A2, T2 = influence.influence_nt(lat, theta, u, tangents=mask)
+    assert np.array_equal(A2, A)
+    assert np.allclose(T2.dot(g, A @ g), np.where(mask, Tn @ g, 0.0), rtol=1e-10,
+                       atol=1e-10)
 
 
 def test_prandtl_glauert_scales_high_aspect_ratio_slope():

@@ -114,10 +114,11 @@ def linearize(aircraft: Aircraft, state: FlightState, delta_k=None, *,
     free_wake = wake is None
     cg = np.asarray(aircraft.cg, float)
     onC = onset(state, cg, lat.C)
-    gamma = sys_.solve(-np.einsum("ij,ij->i", onC, sys_.n))
+    rhs0 = -np.einsum("ij,ij->i", onC, sys_.n)
+    gamma = sys_.solve(rhs0)
     vt = np.zeros(lat.n_panels)
     if need.any():
-        vt = sys_.T @ gamma
+        vt = sys_.T.dot(gamma, rhs0)  # A gamma = rhs0
         vt[need] += np.einsum("ij,ij->i", onC[need], sys_.t[need])
     V, a, b = state.V, state.alpha, state.beta
     rhs, dOM, names = [], [], []

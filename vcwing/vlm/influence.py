@@ -392,7 +392,7 @@ def induced_at_bound(lat, G, u, *, xscale=1.0, chunk=CHUNK):
             d = np.zeros((len(K), 3))
             d[is_pair] = e[img] * _MIRROR
             dm.append(d)
-        GG = np.hstack([G, sign[:, None] * G[lat.mirror]])
+        Gm = sign[:, None] * G[lat.mirror]
         for rows, (a, b, am, bm) in blocks(lat, pts[K], u, dirs=[e1[K], e2[K], *dm],
                                            xscale=xscale, chunk=chunk):
             rk = K[rows]
@@ -400,20 +400,25 @@ def induced_at_bound(lat, G, u, *, xscale=1.0, chunk=CHUNK):
             ri = img[pos[rows][sel]]
             p1[rk] = a @ G
             p2[rk] = b @ G
-            p1[ri] = (am[sel] @ GG)[:, k:]
-            p2[ri] = (bm[sel] @ GG)[:, k:]
+            p1[ri] = am[sel] @ Gm
+            p2[ri] = bm[sel] @ Gm
     return (e1.T[:, :, None] * p1[None]) + (e2.T[:, :, None] * p2[None])
 
 
 def influence_nt(lat, theta, u, *, xscale=1.0, chunk=CHUNK, tangents=False):
     """Influence matrix ``A`` (normals n = cos(theta) n0 + sin(theta) x at the
-    collocation points) and, with ``tangents``, ``T`` (tangents t = dn/dtheta) as an
-    object for ``T @ g``.  ``tangents``: False, True (all rows) or a boolean mask of the
-    rows wanted (``T @ g`` is zero elsewhere; the derivatives need the rows whose normals
-    turn with some input only).  Both come from the two projections of the induced
-    velocity on n0 and x, which serve the mirror images too (M n0 of an image panel is n0
-    of its pair), so the tangents cost no extra kernel work; ``A`` and the tangent rows are
-    written chunk by chunk in the same pass (no full projection matrices are kept)."""
+    collocation points) and, with ``tangents``, a :class:`Tangents` object giving
+    ``T g`` (T the normal wash on the tangents t = dn/dtheta) for a solved ``g``.
+    ``tangents``: False, True (all rows) or a boolean mask of the rows wanted (``T g`` is
+    zero elsewhere: the derivatives need the rows whose normals turn with an input only).
+
+    One chunked kernel pass gives the two projections of the induced velocity on n0 and
+    x, which serve the mirror images too (M n0 of an image panel is n0 of its pair); each
+    chunk is combined into its rows of ``A`` at once, so no full projection matrices are
+    kept.  Of the tangent rows only ONE projection is stored per row (x where
+    |cos theta| >= |sin theta|, else n0): with ``A g`` known (the right-hand side of the
+    solve) the other follows exactly, ``T g = (x.g - sin theta (A g)) / cos theta`` or
+    ``(cos theta (A g) - n0.g) / sin theta``."""
     c, s = np.cos(theta), np.sin(theta)
     N = lat.n_panels
     want = None
@@ -425,57 +430,69 @@ def influence_nt(lat, theta, u, *, xscale=1.0, chunk=CHUNK, tangents=False):
         K, pair, img, sign = sym
         if not np.allclose(lat.n0[img] * _MIRROR, lat.n0[pair], atol=1e-12):
             sym = None
-    if sym is None:
-        n = c[:, None] * lat.n0 + s[:, None] * lat.t0
-        if want is None:
-            return normal_wash(lat, lat.C, [n], u, xscale=xscale, chunk=chunk)[0], None
-        rows_t = np.flatnonzero(want)
-        t = (c[:, None] * lat.t0 - s[:, None] * lat.n0)[rows_t]
-        A = normal_wash(lat, lat.C, [n], u, xscale=xscale, chunk=chunk)[0]
-        Tr = (normal_wash(lat, lat.C[rows_t], [t], u, xscale=xscale, chunk=chunk)[0]
-              if rows_t.size else np.zeros((0, N)))
-        return A, _RowsDot(N, rows_t, Tr)
+    if sym is None:  # every row computed directly, no images
+        K, img, sign = np.arange(N), np.zeros(0, int), None
+        is_pair = np.zeros(N, bool)
+    else:
+        is_pair = ~lat.centre[K]
     A = np.empty((N, N))
-    is_pair = ~lat.centre[K]
     pos = np.cumsum(is_pair) - 1
+    use_x = np.abs(c) >= np.abs(s)
     if want is not None:
         rows_t = np.flatnonzero(want)
         slot = np.full(N, -1)
         slot[rows_t] = np.arange(rows_t.size)
-        Tr = np.empty((rows_t.size, N))
+        Q = np.empty((rows_t.size, N))
     xh = np.tile([1.0, 0.0, 0.0], (len(K), 1))
+
+    def keep(rk, a, b):
+        w = want[rk]
+        if not w.any():
+            return
+        wx, w0 = w & use_x[rk], w & ~use_x[rk]
+        if wx.all():
+            Q[slot[rk]] = b
+            return
+        Q[slot[rk[wx]]] = b[wx]
+        Q[slot[rk[w0]]] = a[w0]
+
     for rows, (a, b) in blocks(lat, lat.C[K], u, dirs=[lat.n0[K], xh], xscale=xscale,
                                chunk=chunk):
         rk = K[rows]
-        ck, sk = c[rk][:, None], s[rk][:, None]
-        A[rk] = ck * a + sk * b
+        A[rk] = c[rk][:, None] * a + s[rk][:, None] * b
+        if want is not None:
+            keep(rk, a, b)
         sel = is_pair[rows]
+        if not sel.any():
+            continue
         ri = img[pos[rows][sel]]
         a_m = np.take(a[sel], lat.mirror, axis=1)
         a_m *= sign
         b_m = np.take(b[sel], lat.mirror, axis=1)
         b_m *= sign
-        ci, si = c[ri][:, None], s[ri][:, None]
-        A[ri] = ci * a_m + si * b_m
+        A[ri] = c[ri][:, None] * a_m + s[ri][:, None] * b_m
         if want is not None:
-            w = want[rk]
-            Tr[slot[rk[w]]] = ck[w] * b[w] - sk[w] * a[w]
-            w = want[ri]
-            Tr[slot[ri[w]]] = ci[w] * b_m[w] - si[w] * a_m[w]
+            keep(ri, a_m, b_m)
     if want is None:
         return A, None
-    return A, _RowsDot(N, rows_t, Tr)
+    return A, Tangents(N, rows_t, Q, use_x[rows_t], c[rows_t], s[rows_t])
 
 
-class _RowsDot:
-    """``T @ g`` for a matrix stored as its rows ``rows`` only (zero elsewhere)."""
+class Tangents:
+    """Tangential normal wash ``T g`` of a solved circulation ``g`` from one stored
+    projection per wanted row (see :func:`influence_nt`); zero outside ``rows``."""
 
-    def __init__(self, n, rows, mat):
-        self.n, self.rows, self.mat = n, rows, mat
+    def __init__(self, n, rows, Q, use_x, c, s):
+        self.n, self.rows, self.Q, self.use_x, self.c, self.s = n, rows, Q, use_x, c, s
 
-    def __matmul__(self, g):
+    def dot(self, g, Ag):
+        """``T g`` given ``A g`` (e.g. the right-hand side g was solved for)."""
         g = np.asarray(g, float)
-        out = np.zeros((self.n,) + g.shape[1:])
+        out = np.zeros(self.n)
         if self.rows.size:
-            out[self.rows] = self.mat @ g
+            q = self.Q @ g
+            ag = np.asarray(Ag, float)[self.rows]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                out[self.rows] = np.where(self.use_x, (q - self.s * ag) / self.c,
+                                          (self.c * ag - q) / self.s)
         return out
