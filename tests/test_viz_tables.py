@@ -97,3 +97,14 @@ def test_appendix_summaries():
     assert cg["m_land"] == data.parameter("D.1", "m_land")
     with pytest.raises(ValueError, match="tid"):
         vt.table_c("C.9")
+
+
+def test_scorecard_tables_carry_the_scorecard_class():
+    from vcwing import scorecard as sc
+
+    card = sc.scorecard(["camber"])
+    tabs = vt.tables_6_2(card)
+    assert tabs and all(cap.startswith("**Table 6.2") for cap, _ in tabs)
+    assert all('class="scorecard"' in st.to_html() for _, st in tabs)
+    n = vt.scorecard_summary(card)
+    assert n["n"] == len(card) == sum(n["by_status"].values())
