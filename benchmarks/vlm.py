@@ -185,14 +185,22 @@ def peak_rss_gb() -> float:
 
 
 def big_only():
-    ac = uniform_wing(40, 20)
-    ts, s = best(lambda: vlm.solve(ac, WING_STATE), 1)
-    rss_s = peak_rss_gb()
-    td, d = best(lambda: vlm.derivatives(ac, WING_STATE), 1)
-    rss = peak_rss_gb()
-    n = s.lattice.n_panels
-    print(f"N = {n}: solve {ts:.2f} s (peak resident memory {rss_s:.2f} GB), derivative "
-          f"set {td:.2f} s (ratio {td / ts:.2f}; peak {rss:.2f} GB; target < 4 GB)")
+    """N = 8000 wing alone (memory check) and the Citation V at N ~ 7800 (every input,
+    tangent rows on the control and variable-camber panels): solve, derivative set,
+    solve again (the first solve of a fresh process pays the warm-up; the ratio uses the
+    better solve)."""
+    for label, ac, state in (("wing alone", uniform_wing(40, 20), WING_STATE),
+                             ("Citation V", vcwing.citation_v(span_factor=6,
+                                                              chord_factor=3), STATE)):
+        ts, s = best(lambda ac=ac, state=state: vlm.solve(ac, state), 1)
+        rss_s = peak_rss_gb()
+        td, d = best(lambda ac=ac, state=state: vlm.derivatives(ac, state), 1)
+        rss = peak_rss_gb()
+        ts2, _ = best(lambda ac=ac, state=state: vlm.solve(ac, state), 1)
+        n = s.lattice.n_panels
+        print(f"{label}, N = {n}: solve {ts:.2f} / {ts2:.2f} s (peak resident memory "
+              f"{rss_s:.2f} GB), derivative set {td:.2f} s (ratio {td / min(ts, ts2):.2f}; "
+              f"peak {rss:.2f} GB; target < 4 GB)")
 
 
 def main(argv=None):
