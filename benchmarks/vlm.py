@@ -8,8 +8,9 @@ Measures, in one run:
 2. the same wing alone, side by side with AeroSandbox's ``VortexLatticeMethod`` on an
    identical lattice (same partitions, panel counts, linear spacing, wake along the
    free stream): solve-time ratio (target >= 6x at N ~ 4000) and CL of both;
-3. optionally (``--big``) the N = 8000 derivative set with its peak resident memory
-   (target: fits in 4 GB thanks to the chunked influence assembly).
+3. optionally (``--big``) the N = 8000 wing alone and the Citation V at N ~ 7800 (every
+   input): solve and derivative set with their peak resident memory (target: fits in
+   4 GB thanks to the chunked influence assembly).
 
 AeroSandbox is installed for this benchmark only (``pip install aerosandbox``); it is
 not a dependency of vcwing.  BLAS is pinned to one thread for both codes
@@ -17,31 +18,45 @@ not a dependency of vcwing.  BLAS is pinned to one thread for both codes
 multi-threaded OpenBLAS is slower there.
 
 Usage (from the repository root; ``--quick``: small sizes only, ~10 s; the full run
-with ``--big`` takes about 5 min)::
+with ``--big`` takes about 4 min)::
 
     .venv/bin/pip install aerosandbox          # benchmark only
     .venv/bin/python benchmarks/vlm.py [--quick] [--big]
 
-Results (2026-12-13, shared 2-core machine, load average 2.4-3.3 from other jobs, so
-single timings scatter by +-30 %; two consecutive ``--big`` runs, times in s):
+Results (2026-12-13, 01:54-02:03 UTC, shared 2-core machine, load average 0.9-1.0 from
+other jobs for the table, 0.9-2.6 for the ``--big`` rows; single timings still scatter by
++-20 %; two consecutive runs, times in s):
 
-==========================  ===========  ===========  =================
-Citation V, N panels        solve        derivatives  ratio (<= 1.3)
-==========================  ===========  ===========  =================
-658 (default lattice)       0.11 / 0.28  0.12 / 0.28  1.16 / 0.98
-1078                        0.23 / 0.41  0.27 / 0.55  1.19 / 1.35
-3598                        3.01 / 2.65  3.59 / 3.91  1.19 / 1.48
-6538                        12.2 / 10.9  16.5 / 11.7  1.35 / 1.08
-8000 (``--big``)            24.4 / 18.2  37.0 / 29.9  1.52 / 1.64
-==========================  ===========  ===========  =================
+==============================  ===========  ===========  =================
+Citation V, N panels            solve        derivatives  ratio (<= 1.3)
+==============================  ===========  ===========  =================
+658 (default lattice)           0.10 / 0.10  0.12 / 0.12  1.18 / 1.19
+1078                            0.22 / 0.22  0.26 / 0.25  1.18 / 1.15
+3598                            2.60 / 2.07  2.55 / 2.42  0.98 / 1.16
+6538                            8.03 / 7.50  9.09 / 9.30  1.13 / 1.24
+7798 (``--big``, every input)   12.0 / 10.9  14.5 / 13.1  1.21 / 1.20
+8000 wing alone (``--big``)     13.7 / 12.2  12.8 / 15.2  0.94 / 1.25
+==============================  ===========  ===========  =================
 
-Peak resident memory at N = 8000: 1.08 GB (solve), 1.56 GB (derivative set): target
-< 4 GB met.  Wing alone against AeroSandbox 4.2.10 ``VortexLatticeMethod`` on identical
-lattices: speed-up 1.7 / 1.9 at N = 400, 6.5 / 4.2 at N = 1000, 7.2 / 11.2 at N = 4000
-(target >= 6 at N ~ 4000: met); CL 0.9944 (ours) against 1.0119 (AeroSandbox) at N = 4000, a 1.8 %
-difference not investigated here.  The derivative-set ratio meets 1.3 up to
-N ~ 4000 in the quieter run but not at N = 8000 (1.5-1.6), where the extra right-hand
-sides and tangent products are memory-bound on this loaded machine.
+(``--big``: best of the solves before and after the derivative set.)  Peak resident
+memory: 0.63 GB (solve, N = 8000), 0.64 GB (derivative set, wing alone, N = 8000), 1.05 GB
+(derivative set, Citation V, N = 7798, with the tangent rows of the control and
+variable-camber panels): target < 4 GB met.  Before the single-pass assembly (commit
+bbc3c0a) the same N = 8000 case took 24.4 / 18.2 s (solve) and 37.0 / 29.9 s (derivative
+set; ratio 1.52 / 1.64) with peaks of 1.08 / 1.56 GB.  Profiling (cProfile) showed that
+the per-input work was never the cost (the extra right-hand sides share one LU and one
+stacked ``induced_at_bound`` pass; ``wake_rotation`` is 0.35 s at N = 8000): the excess
+was memory traffic, the two full n0/x projection matrices kept for the tangents
+(2 x N^2/2 doubles) and the N^2 copy LAPACK made of the C-ordered influence matrix.  Now
+``A`` and the tangent rows are written chunk by chunk in the kernel pass, only rows whose
+normals turn with an input keep ONE projection each (``T g`` follows exactly from
+``A g``), and ``A^T`` (Fortran-ordered) is factored in place.  Wing alone against
+AeroSandbox 4.2.10 ``VortexLatticeMethod`` on identical lattices: speed-up 2.2 / 1.8 at
+N = 400, 2.0 / 1.8 at N = 1000, 12.4 / 10.5 at N = 4000 (target >= 6 at N ~ 4000: met);
+CL 0.9944 (ours) against 1.0119 (AeroSandbox) at N = 4000, a 1.8 % difference not
+investigated here.  The derivative-set ratio is within 1.3 at every size in both runs;
+the remaining scatter (0.9-1.25 for the wing alone, whose derivative set adds < 1 s of
+work to a 12 s solve) is the machine load.
 """
 
 from __future__ import annotations
