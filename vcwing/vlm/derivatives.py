@@ -6,8 +6,10 @@ Kutta-Joukowski forces ``F = rho Gamma (V + w Gamma) x l`` are differentiated ex
 * free-stream and rate inputs (alpha, beta, p, q, r) change the onset velocity V:
   ``A dGamma = -dV . n``;
 * normal-rotation inputs (controls, camber actuation, per-strip delta_k) change theta:
-  ``A dGamma = -((V + w Gamma) . t) dtheta``, t = dn/dtheta (the chordwise tangent
-  matrix ``T`` is assembled in the same pass as the influence matrix ``A``);
+  ``A dGamma = -((V + w Gamma) . t) dtheta``, t = dn/dtheta (the rows of the chordwise
+  tangent matrix ``T`` on the panels whose normals turn are kept from the same chunked
+  kernel pass as the influence matrix ``A``, one projection per row, and ``T Gamma``
+  follows exactly from ``A Gamma`` = the right-hand side);
 * ``dF = rho [dGamma (V + w Gamma) x l + Gamma (dV + w dGamma) x l]``, plus the rotation
   of the wind axes with alpha and beta for CL and CD.
 
