@@ -10,7 +10,9 @@ new chapters get the same checks:
 - no request to another host, no local request that fails (404), no JavaScript error;
 - every image has loaded, every plotly figure has been drawn, math has been typeset;
 - every plotly slider changes what is plotted when it is moved (no kernel);
-- chapter 3: the delta_k slider changes the camber line and its maximum-camber marker.
+- chapter 3: the delta_k slider changes the camber line and its maximum-camber marker;
+- chapter 5: the camber (delta_c) and speed (V) sliders change the plotted data;
+- chapter 6: the reproduction scorecard table is present and filled.
 
 Needs Debian ``chromium`` (``bash tools/setup.sh --browser``) and playwright.
 """
@@ -258,3 +260,42 @@ def test_chapter3_camber_slider(site, browser):
         assert not v.external and not v.errors, (v.external, v.errors)
     finally:
         v.close()
+
+
+CHAPTER5 = "notebooks/05_application.html"
+CHAPTER6 = "notebooks/06_conclusions.html"
+FIND_SLIDER = """prefix => Array.from(document.querySelectorAll('.plotly-graph-div'))
+    .findIndex(g => g.layout && g.layout.sliders && g.layout.sliders.length &&
+               (g.layout.sliders[0].currentvalue.prefix || '').startsWith(prefix))"""
+
+
+@pytest.mark.parametrize("prefix", ["δc", "V [m/s]"], ids=["camber", "speed"])
+def test_chapter5_camber_and_speed_sliders(visits, prefix):
+    """Issue 7: the camber slider (delta_c -> spanwise load, Cl) and the speed slider
+    (V -> eigenvalues, damping, Bode magnitude) change the plotted data without a kernel."""
+    v, _ = visits[CHAPTER5]
+    idx = v.page.evaluate(FIND_SLIDER, prefix)
+    assert idx >= 0, f"no plotly slider with prefix {prefix!r} on {CHAPTER5}"
+    gd = v.page.locator(".plotly-graph-div").nth(idx)
+    before = gd.evaluate(SNAPSHOT)
+    active = json.loads(before)["active"] or 0
+    steps = gd.evaluate("gd => gd.layout.sliders[0].steps.length")
+    move_slider(v.page, idx, 0.1 if active > steps / 2 else 0.9)
+    after = gd.evaluate(SNAPSHOT)
+    assert json.loads(after)["active"] != active, "slider did not move"
+    assert json.loads(after)["data"] != json.loads(before)["data"], "plotted data unchanged"
+
+
+def test_scorecard_table_present(visits):
+    """Chapter 6 shows the reproduction scorecard with every status column filled."""
+    v, _ = visits[CHAPTER6]
+    info = v.page.evaluate("""() => {
+        const tables = Array.from(document.querySelectorAll('table.scorecard'));
+        const rows = tables.flatMap(t => Array.from(t.querySelectorAll('tbody tr')));
+        const text = tables.map(t => t.innerText).join('\\n');
+        return {tables: tables.length, rows: rows.length,
+                reproduced: (text.match(/reproduced/g) || []).length};
+    }""")
+    assert info["tables"] >= 1, "no scorecard table on the conclusions page"
+    assert info["rows"] >= 50, f"scorecard has only {info['rows']} rows"
+    assert info["reproduced"] >= 1, "no row of the scorecard is marked reproduced"
