@@ -4,5 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 start=$(date +%s)
-.venv/bin/jupyter-book build . --keep-going
+.venv/bin/jupyter-book build . -W --keep-going
 echo "book built in $(( $(date +%s) - start )) s: $(pwd)/_build/html/index.html"

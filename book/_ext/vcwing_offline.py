@@ -8,7 +8,8 @@
   is added twice under jupyter-book 1, a JavaScript error on every page).
 - myst-nb warns "skipping unknown output mime type" for plotly's JSON part even when the
   same output has the ``text/html`` part that the book shows; that one message is
-  filtered, and instead every notebook is checked for plotly outputs *without* a
+  suppressed (``suppress_warnings``, so it is not counted either), and instead every
+  notebook is checked for plotly outputs *without* a
   ``text/html`` part (``fig.show()`` under plotly >= 6), which would vanish from the book:
   those get a warning that names the cell.
 - After the build, scans every HTML page for scripts, stylesheets, images, iframes or
@@ -23,7 +24,6 @@ CHTML fonts included), registered next to this one in ``_config.yml``.
 from __future__ import annotations
 
 import json
-import logging as _pylogging
 import re
 from pathlib import Path
 
@@ -123,11 +123,15 @@ def check_offline(app, exc):
     logger.warning("vcwing_offline: pages fetch from other hosts: %s", text)
 
 
-class _PlotlyMimeFilter(_pylogging.Filter):
-    """Drop myst-nb's 'unknown mime type' warning for plotly JSON (checked separately)."""
+def suppress_plotly_mime_warning(app, config):
+    """Suppress myst-nb's 'unknown mime type' warning (plotly JSON is checked separately).
 
-    def filter(self, record):
-        return f"unknown output mime type: {PLOTLY_MIME}" not in record.getMessage()
+    myst-nb warns for every mime type it cannot render, even when the bundle's
+    ``text/html`` part is rendered; ``suppress_warnings`` keeps it out of the build's
+    warning count, and ``check_plotly_outputs`` warns about figures that really vanish.
+    """
+    if "mystnb.unknown_mime_type" not in config.suppress_warnings:
+        config.suppress_warnings = [*config.suppress_warnings, "mystnb.unknown_mime_type"]
 
 
 def check_plotly_outputs(app, doctree):
@@ -150,8 +154,7 @@ def check_plotly_outputs(app, doctree):
 
 
 def setup(app):
-    for handler in _pylogging.getLogger("sphinx").handlers:
-        handler.addFilter(_PlotlyMimeFilter())
+    app.connect("config-inited", suppress_plotly_mime_warning)
     app.connect("doctree-read", check_plotly_outputs)
     app.add_config_value("vcwing_offline_strict", True, "html")
     app.connect("builder-inited", copy_plotly)
