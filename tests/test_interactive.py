@@ -160,3 +160,22 @@ def test_config_registers_offline_extensions():
     text = (Path(__file__).resolve().parents[1] / "_config.yml").read_text()
     assert "sphinx-mathjax-offline" in text and "vcwing_offline: book/_ext" in text
     assert "nb_ipywidgets_js: {}" in text
+
+
+def test_live_slider_placeholder_in_static_build(monkeypatch):
+    """Headless static builds (VCWING_STATIC_BUILD=1) create no widget, other runs do."""
+    import plotly.graph_objects as go
+
+    def fig(v):
+        return go.Figure(go.Scatter(x=[0, 1], y=[0, v]))
+
+    monkeypatch.setenv(vi.STATIC_BUILD_ENV, "1")
+    out = vi.live_slider(fig, min=0.0, max=1.0, step=0.1, description="v")
+    assert isinstance(out, vi.LiveSliderPlaceholder)
+    assert "v" in repr(out) and vi.STATIC_BUILD_ENV in out._repr_markdown_()
+    with pytest.raises(ValueError, match="min < max"):  # arguments still checked
+        vi.live_slider(fig, min=1.0, max=0.0, step=0.1)
+    monkeypatch.delenv(vi.STATIC_BUILD_ENV)
+    import ipywidgets
+
+    assert isinstance(vi.live_slider(fig, min=0.0, max=1.0, step=0.1), ipywidgets.Widget)

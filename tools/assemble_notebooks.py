@@ -18,6 +18,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 import time
@@ -73,6 +74,8 @@ def assemble(paths: list[Path]) -> nbformat.NotebookNode:
 
 
 def execute(nb: nbformat.NotebookNode, timeout: int = 900) -> nbformat.NotebookNode:
+    # headless: the live ipywidgets cells create no widgets (vcwing.interactive)
+    os.environ.setdefault("VCWING_STATIC_BUILD", "1")
     client = NotebookClient(nb, timeout=timeout, kernel_name="python3",
                             resources={"metadata": {"path": str(OUT)}})
     client.execute()

@@ -2,6 +2,8 @@
 # Run every test: lint, unit tests, notebooks (nbval), book build, browser tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# headless builds create no live ipywidgets (vcwing.interactive.STATIC_BUILD_ENV)
+export VCWING_STATIC_BUILD=1
 bash tools/setup.sh --browser
 export PATH="$(pwd)/.venv/bin:$PATH"
 t() { local s=$(date +%s); "$@"; echo "[timing] $* : $(( $(date +%s) - s )) s"; }

@@ -48,7 +48,14 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["show", "mimebundle", "slider_figure", "live_slider", "plotly_js_path",
-           "PLOTLY_MIME"]
+           "PLOTLY_MIME", "STATIC_BUILD_ENV", "live_widgets_enabled", "LiveSliderPlaceholder"]
+
+#: Environment variable set by the project's build and test scripts
+#: (``tools/book.sh``, ``tools/test.sh``, ``tools/assemble_notebooks.py``).  When it is
+#: ``"1"`` the live ipywidgets sliders are not created: the static book removes those
+#: cells anyway, and widget comm traffic under a headless nbclient kernel intermittently
+#: leaves the execution waiting forever (seen here; jupyter/nbclient issue 312).
+STATIC_BUILD_ENV = "VCWING_STATIC_BUILD"
 
 PLOTLY_MIME = "application/vnd.plotly.v1+json"
 _counter = itertools.count()
@@ -218,6 +225,27 @@ def _compact(a):
     return arr.tolist()
 
 
+def live_widgets_enabled() -> bool:
+    """False in a headless static build (``VCWING_STATIC_BUILD=1``), else True."""
+    import os
+
+    return os.environ.get(STATIC_BUILD_ENV, "") != "1"
+
+
+class LiveSliderPlaceholder:
+    """Stands in for a live slider in a headless static build (no widget is created)."""
+
+    def __init__(self, description: str):
+        self.description = description
+
+    def __repr__(self) -> str:
+        return (f"live slider '{self.description}' not created: {STATIC_BUILD_ENV}=1 "
+                "(headless build); run the notebook in Jupyter for the live version")
+
+    def _repr_markdown_(self) -> str:
+        return f"*{self!r}*"
+
+
 def live_slider(figure: Callable, *, min: float, max: float, step: float,  # noqa: A002
                 value: float | None = None, description: str = "value",
                 continuous_update: bool = False):
@@ -226,9 +254,10 @@ def live_slider(figure: Callable, *, min: float, max: float, step: float,  # noq
     figure: ``figure(value) -> plotly Figure`` (redrawn with ``show`` on every change).
     min, max, step, value: the ``FloatSlider``; description: its label.  Returns the
     ``ipywidgets.interactive`` widget; put the call last in a cell tagged
-    ``remove-cell`` so the static book leaves it out.
+    ``remove-cell`` so the static book leaves it out.  In a headless static build
+    (``VCWING_STATIC_BUILD=1``, see :data:`STATIC_BUILD_ENV`) the arguments are checked
+    but no widget is created: a :class:`LiveSliderPlaceholder` is returned.
     """
-    import ipywidgets as widgets
 
     lo, hi, st = (float(v) for v in (min, max, step))
     if not (np.isfinite([lo, hi, st]).all() and lo < hi and st > 0):
@@ -237,6 +266,10 @@ def live_slider(figure: Callable, *, min: float, max: float, step: float,  # noq
     value = lo if value is None else float(value)
     if not lo <= value <= hi:
         raise ValueError(f"value must lie in [{lo}, {hi}], got {value!r}")
+    if not live_widgets_enabled():
+        return LiveSliderPlaceholder(description)
+    import ipywidgets as widgets
+
     slider = widgets.FloatSlider(value=value, min=lo, max=hi, step=st,
                                  description=description,
                                  continuous_update=continuous_update)

@@ -677,11 +677,15 @@ def figure_slider(n_frames=19):
 
 def live_slider():
     """Live ipywidgets version of :func:`figure_slider` (one cached-kernel solve per
-    setting, about 15 ms; needs a kernel)."""
-    import ipywidgets as widgets
+    setting, about 15 ms; needs a kernel).  In a headless static build
+    (``VCWING_STATIC_BUILD=1``) no widget is created (see ``vcwing.interactive``)."""
     import plotly.graph_objects as go
 
     from vcwing import interactive as vi
+
+    if not vi.live_widgets_enabled():
+        return vi.LiveSliderPlaceholder("law, δc")
+    import ipywidgets as widgets
 
     c = context()
     laws = {**slider_laws(), "aileron": "aileron"}
