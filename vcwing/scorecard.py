@@ -986,21 +986,6 @@ def _ae_models():
     }
 
 
-_BODE = (  # (quoted id, input, output, kind, damped) as in 05_3_aeroelastic
-    ("bode_undamped_peak_1", "alpha", "theta", "peak", False),
-    ("bode_undamped_peak_2", "alpha", "theta", "peak", False),
-    ("bode_undamped_trough_alpha", "alpha", "theta", "trough", False),
-    ("bode_damped_peak_alpha", "alpha", "w", "peak", True),
-    ("bode_damped_peak_alpha", "alpha", "theta", "peak", True),
-    ("bode_undamped_peak_1", "delta_c", "w", "peak", False),
-    ("bode_undamped_peak_2", "delta_c", "w", "peak", False),
-    ("bode_undamped_trough_dc_1", "delta_c", "theta", "trough", False),
-    ("bode_undamped_trough_dc_2", "delta_c", "w", "trough", False),
-    ("bode_damped_peak_dc", "delta_c", "w", "peak", True),
-    ("bode_damped_peak_dc", "delta_c", "theta", "peak", True),
-    ("bode_damped_trough_dc_1", "delta_c", "theta", "trough", True),
-    ("bode_damped_trough_dc_2", "delta_c", "w", "trough", True),
-)
 _FIG = {("alpha", False): "5.9", ("alpha", True): "5.10", ("delta_c", False): "5.11",
         ("delta_c", True): "5.12"}
 
@@ -1068,7 +1053,7 @@ def rows_aeroelastic():
     V, h = _approach()
     feat = {(m, d): ae.bode_features(ae.state_space(V, h, damping=d, **models[m]), F)
             for m in ("published", "consistent") for d in (False, True)}
-    for qid, inp, out, kind, d in _BODE:
+    for qid, inp, out, kind, d in ae.BODE_FEATURES:
         target = published_value(f"Q|{qid}")
         dis = _nearest(feat["published", d], inp, out, kind, target)
         con = _nearest(feat["consistent", d], inp, out, kind, target)
