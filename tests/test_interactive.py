@@ -179,3 +179,9 @@ def test_live_slider_placeholder_in_static_build(monkeypatch):
     import ipywidgets
 
     assert isinstance(vi.live_slider(fig, min=0.0, max=1.0, step=0.1), ipywidgets.Widget)
+
+
+def test_progress_is_a_pass_through_outside_a_kernel():
+    assert list(vi.progress(iter(range(5)), description="x")) == [0, 1, 2, 3, 4]
+    assert list(vi.progress([], description="empty")) == []
+    assert list(vi.progress(range(3), total=3)) == [0, 1, 2]

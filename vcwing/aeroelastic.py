@@ -615,7 +615,9 @@ def speed_sweep(speeds, h=1000.0, *, variant="consistent", damping=True, structu
     st = _resolve_structure(structure, variant)
     ae = _resolve_aero(aero, variant)
     rows = []
-    for V in np.asarray(speeds, float):
+    from vcwing.interactive import progress
+
+    for V in progress(np.asarray(speeds, float), description="speed sweep"):
         A = system_matrices(V, h, variant=variant, damping=damping, structure=st, aero=ae,
                             apparent_mass=apparent_mass)[0]
         ev = np.linalg.eigvals(A)

@@ -48,7 +48,8 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["show", "mimebundle", "slider_figure", "live_slider", "plotly_js_path",
-           "PLOTLY_MIME", "STATIC_BUILD_ENV", "live_widgets_enabled", "LiveSliderPlaceholder"]
+           "PLOTLY_MIME", "STATIC_BUILD_ENV", "live_widgets_enabled", "LiveSliderPlaceholder",
+           "progress"]
 
 #: Environment variable set by the project's build and test scripts
 #: (``tools/book.sh``, ``tools/test.sh``, ``tools/assemble_notebooks.py``).  When it is
@@ -278,3 +279,42 @@ def live_slider(figure: Callable, *, min: float, max: float, step: float,  # noq
         show(figure(v))
 
     return widgets.interactive(_draw, v=slider)
+
+
+def _in_kernel() -> bool:
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython ships with the notebook stack
+        return False
+    shell = get_ipython()
+    return shell is not None and getattr(shell, "kernel", None) is not None
+
+
+def progress(iterable, *, total: int | None = None, description: str = ""):
+    """Iterate over ``iterable`` showing a progress bar when run live in Jupyter.
+
+    Long sweeps of the core (the discretization study of Figure 4.2, roll-control sweeps of
+    Figures 5.6-5.8, speed sweeps of Sec. 5.4) wrap their loops in this.  In a live kernel
+    an ``ipywidgets.IntProgress`` bar counts the items and is closed at the end; in plain
+    Python, in tests and in headless static builds (``VCWING_STATIC_BUILD=1``) it is a
+    pass-through that displays nothing.
+    """
+    items = iterable if total is not None else list(iterable)
+    n = total if total is not None else len(items)
+    if n < 2 or not (_in_kernel() and live_widgets_enabled()):
+        yield from items
+        return
+    import ipywidgets as widgets
+    from IPython.display import display
+
+    bar = widgets.IntProgress(value=0, min=0, max=n, description=description[:20])
+    label = widgets.Label(f"0 / {n}")
+    box = widgets.HBox([bar, label])
+    display(box)
+    try:
+        for i, item in enumerate(items, 1):
+            yield item
+            bar.value = i
+            label.value = f"{i} / {n}"
+    finally:
+        box.close()

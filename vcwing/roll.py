@@ -282,8 +282,10 @@ def sweep(aircraft, state, control, values, *, law=None, mapping="linear"):
     stations = None
     if control == "camber" and law is not None:
         stations = wing_stations(aircraft, state)
+    from vcwing.interactive import progress
+
     rows = []
-    for v in values:
+    for v in progress(values, description=f"{control} sweep"):
         r = solve_control(aircraft, state, control, v, law=law, stations=stations)
         rows.append([getattr(r, c) for c in COEFFICIENTS])
     df = pd.DataFrame(rows, columns=list(COEFFICIENTS))

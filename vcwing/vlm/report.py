@@ -107,19 +107,21 @@ def discretization_study(make, state: FlightState, span_factors=(), chord_factor
                          **kw) -> pd.DataFrame:
     """CL, Cm and the wing's lift for lattices ``make(span_factor, chord_factor)``:
     spanwise refinement at chord factor 1, chordwise at span factor 1 (Figure 4.2)."""
+    from vcwing.interactive import progress
+
     rows = []
-    for kind, factors in (("span", span_factors), ("chord", chord_factors)):
-        for f in factors:
-            ac = make(f, 1.0) if kind == "span" else make(1.0, f)
-            s = solve(ac, state, **kw)
-            st = s.strips
-            w = st[st.surface == "wing"]
-            rows.append({"refined": kind, "factor": f,
-                         "n_span": int(((st.surface == "wing") & (st.side == 1)).sum()),
-                         "n_chord": int(round(np.sum(s.lattice.surface == 0) /
-                                              np.sum(st.surface == "wing"))),
-                         "N": s.lattice.n_panels, "CL": s.CL, "Cm": s.Cm,
-                         "CL_wing": float((w.c_cl * w.dy).sum() / ac.S)})
+    cases = [(k, f) for k, fs in (("span", span_factors), ("chord", chord_factors)) for f in fs]
+    for kind, f in progress(cases, description="lattices"):
+        ac = make(f, 1.0) if kind == "span" else make(1.0, f)
+        s = solve(ac, state, **kw)
+        st = s.strips
+        w = st[st.surface == "wing"]
+        rows.append({"refined": kind, "factor": f,
+                     "n_span": int(((st.surface == "wing") & (st.side == 1)).sum()),
+                     "n_chord": int(round(np.sum(s.lattice.surface == 0) /
+                                          np.sum(st.surface == "wing"))),
+                     "N": s.lattice.n_panels, "CL": s.CL, "Cm": s.Cm,
+                     "CL_wing": float((w.c_cl * w.dy).sum() / ac.S)})
     return pd.DataFrame(rows)
 
 
