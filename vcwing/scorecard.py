@@ -182,15 +182,19 @@ def _num(key, section, item, source, unit, ref, dis, con, tol, *, cause="", cons
             status = "reproduced"
         else:
             status = "differs, cause open" if open_cause else "differs, cause explained"
-    if status != "reproduced" and not cause:
-        raise ValueError(f"scorecard row {key!r} ({status}) needs a cause")
-    if status == "reproduced":
-        cause = ""  # a cause is only given for a difference
+    cause = _checked_cause(key, status, cause)
     agrees = None if math.isnan(con) else bool(abs(con - pub) <= tol)
     if agrees is None and not consistent:
         raise ValueError(f"scorecard row {key!r}: no consistent value and no note why")
     return Row(key, section, item, source, unit, pub, dis, con, diff, float(tol), status,
                cause, consistent, agrees, where, ref, basis)
+
+
+def _checked_cause(key, status, cause):
+    """A row that differs must say why; a reproduced row carries no cause."""
+    if status != "reproduced" and not cause:
+        raise ValueError(f"scorecard row {key!r} ({status}) needs a cause")
+    return "" if status == "reproduced" else cause
 
 
 def _claim(key, section, item, source, claim, dis, con, dis_holds, con_holds, *, cause="",
@@ -200,10 +204,7 @@ def _claim(key, section, item, source, claim, dis, con, dis_holds, con_holds, *,
         status = "not reproducible"
     else:
         status = "reproduced" if dis_holds else "differs, cause explained"
-    if status != "reproduced" and not cause:
-        raise ValueError(f"scorecard row {key!r} ({status}) needs a cause")
-    if status == "reproduced":
-        cause = ""
+    cause = _checked_cause(key, status, cause)
     return Row(key, section, item, source, "", claim, dis, con, np.nan, np.nan, status,
                cause, consistent, None if con_holds is None else bool(con_holds), where, ref)
 
