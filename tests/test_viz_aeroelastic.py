@@ -104,3 +104,24 @@ def test_slider_frames_and_live_figure(ctx):
     assert "Figure 5.22" in fig.layout.title.text
     live = va.live_figure(ctx.V, ctx)
     assert "Figure 5.22" in live.layout.title.text and "[Hz]" in live.layout.xaxis.title.text
+
+
+def test_tornado_chord_reading_and_damped_peak_bands(ctx):
+    # Tornado's default reference chord is the wing's geometric MAC, 12 % above Table C.1
+    c_t = ae.published_aero("tornado").c_ref
+    assert c_t / data.parameter("C.1", "c_w") == pytest.approx(1.12, abs=0.01)
+    sens = va.table_bode_sensitivity(ctx)
+    # the Tornado chord brings the sharp undamped 31 Hz resonance within 0.5 Hz
+    assert abs(sens.loc["Fig 5.9 theta/alpha peak (31 Hz)", "c = Tornado's C_mac"]) < 0.5
+    assert abs(sens.loc["Fig 5.9 theta/alpha peak (31 Hz)", "baseline"]) > 1.0
+    dp = va.table_damped_peaks(ctx=ctx)
+    assert len(dp) == 8  # 4 damped peaks x 2 readings
+    lo, hi = dp["0.5 dB band from [Hz]"], dp["0.5 dB band to [Hz]"]
+    assert ((lo <= dp["ours [Hz]"]) & (dp["ours [Hz]"] <= hi)).all()
+    # the magnitude at the published frequency is below our peak, never above it
+    assert (dp["below peak at published f [dB]"] >= 0).all()
+
+
+def test_published_aero_rejects_unknown_reference_chord():
+    with pytest.raises(ValueError, match="reference_chord"):
+        ae.published_aero("cessna")

@@ -95,7 +95,8 @@ __all__ = [
     "aero_matrices", "system_matrices", "state_space", "eigenvalues", "modal_table",
     "is_stable", "verdict", "frequency_response", "bode_features", "speed_sweep",
     "stability_boundary", "slider_data", "slider_point", "vmo_tas", "with_inputs",
-    "table_5_3", "table_5_4", "CITATION_V_VMO", "VMO_STATUS", "BODE_FEATURES", "cas_to_tas",
+    "table_5_3", "table_5_4", "REFERENCE_CHORDS", "CITATION_V_VMO", "VMO_STATUS",
+    "BODE_FEATURES", "cas_to_tas",
     "approach_state",
 ]
 
@@ -194,21 +195,42 @@ def mode_shapes(y, semispan):
     return structure.bending_mode(y, semispan), structure.torsion_mode(y, semispan)
 
 
+REFERENCE_CHORDS = ("printed", "tornado")
+
+
 @lru_cache(maxsize=None)
-def published_aero() -> AeroInputs:
+def published_aero(reference_chord: str = "printed") -> AeroInputs:
     """The published aerodynamic inputs: strip slopes of Table 5.3 at the Table B.1 strip
-    centroids, a, r, CL_alpha, Cm_alpha, CL_delta_c of Table 5.4, S_w and the MAC of
-    Table C.1 and the semispan b/2 (Table C.1).  No chords/widths: the consistent variant
-    needs :func:`vcwing_aero`."""
+    centroids, a, r, CL_alpha, Cm_alpha, CL_delta_c of Table 5.4, S_w of Table C.1 and the
+    semispan b/2 (Table C.1).  No chords/widths: the consistent variant needs
+    :func:`vcwing_aero`.
+
+    ``reference_chord``: the c of K_aero(2,2) = q S_w c Cm_alpha and of the alpha input
+    (Eq 3.24b, 3.25).  ``"printed"`` (default): the Cessna MAC of Table C.1, 2.032 m, which
+    a + r = c/2 of Table 5.4 also uses.  ``"tornado"``: the reference chord Tornado divides
+    its pitching moments by unless told otherwise, C_mac of the Appendix A wing
+    (:func:`vcwing.vlm.tornado.tornado_reference`, 2.279 m): Table 5.4's Cm_alpha is
+    Tornado's (the Tornado column of Table 4.2), so with Tornado's defaults the moment it
+    stands for is q S_w C_mac Cm_alpha.  Which one the dissertation used is not stated."""
     from vcwing import data
 
+    if reference_chord not in REFERENCE_CHORDS:
+        raise ValueError(f"reference_chord must be one of {REFERENCE_CHORDS}, got "
+                         f"{reference_chord!r}")
     t53, b1 = data.table("5.3"), data.table("B.1")
     p54, pc1 = (lambda n: data.parameter("5.4", n)), (lambda n: data.parameter("C.1", n))
+    if reference_chord == "printed":
+        c_ref, src = pc1("c_w"), "C.1"
+    else:
+        import vcwing
+        from vcwing.vlm.tornado import tornado_reference
+
+        c_ref, src = tornado_reference(vcwing.citation_v()).C_mac, "C.1 with Tornado's C_mac"
     return AeroInputs(
         y=b1["y"].to_numpy(), cl_alpha=t53["CL_alpha"].to_numpy(), a=p54("a"), r=p54("r"),
         CL_alpha=p54("CL_alpha"), Cm_alpha=p54("Cm_alpha"), CL_delta_c=p54("CL_dc"),
-        S_w=pc1("S_w"), c_ref=pc1("c_w"), semispan=pc1("b_w") / 2.0,
-        source="published: Tables 5.3, 5.4, B.1, C.1")
+        S_w=pc1("S_w"), c_ref=c_ref, semispan=pc1("b_w") / 2.0,
+        source=f"published: Tables 5.3, 5.4, B.1, {src}")
 
 
 @lru_cache(maxsize=None)

@@ -29,6 +29,7 @@ __all__ = [
     "figure_5_13", "table_5_3_summary", "table_5_4", "elastic_axis_summary",
     "bode_systems", "figure_bode", "BODE_FIGURES", "QUOTED_FEATURES", "table_bode_features",
     "bode_summary", "READINGS", "reading_inputs", "table_bode_sensitivity",
+    "table_damped_peaks",
     "table_eigenvalues", "table_verdicts", "verdict_summary", "figure_5_14",
     "table_sign_readings", "figure_consistent_bode", "sweeps", "figure_sweep",
     "table_boundaries", "boundaries", "boundary_summary", "divergence_check",
@@ -324,23 +325,11 @@ def bode_summary(ctx=None) -> dict:
 
 
 # ----------------------------------------------------------------------------- readings
-def _geometric_mac():
-    """Mean aerodynamic chord [m] of our wing planform, 2/S int c^2 dy over the in-plane
-    stations of ``vcwing.citation_v()`` (trapezoidal, linear chord per panel)."""
-    import vcwing
-
-    stn = vcwing.citation_v().surface("wing").stations()
-    le = np.asarray(stn["le"], float)
-    y, c = np.hypot(le[:, 1], le[:, 2]), np.asarray(stn["chord"], float)
-    dy, c0, c1 = np.diff(y), c[:-1], c[1:]
-    area = np.sum(dy * (c0 + c1) / 2)
-    return float(np.sum(dy * (c0 * c0 + c0 * c1 + c1 * c1) / 3) / area)
-
-
 READINGS = {  # label -> documentation of the reading (see reading_inputs)
     "baseline": "ISA ρ(1000 m), Tables 5.1, 5.3, 5.4, C.1 as in data/, V = 58 m/s exactly",
     "ρ = 1.112 (printed)": "the density printed in Sec. 4.1 instead of ISA",
-    "c = geometric MAC": "2/S ∫c² dy of our planform instead of the printed 2.032 m",
+    "c = Tornado's C_mac": "Tornado's default reference chord (vcwing.vlm.tornado: the "
+                           "geometric MAC of the Appendix A wing) instead of the printed c",
     "S_w / 2 (half wing)": "the half-wing area on every strip instead of S_w",
     "semispan in plane": "mode shapes over b_w/(2 cos Γ) instead of b_w/2",
     "all printed": "ρ = 1.112 with the printed c, S_w, semispan",
@@ -357,8 +346,8 @@ def reading_inputs(reading, ctx=None):
         return pa, 1.0
     if reading in ("ρ = 1.112 (printed)", "all printed"):
         return pa, data.quoted("rho_1000m").value / rho
-    if reading == "c = geometric MAC":
-        return ae.with_inputs(pa, c_ref=_geometric_mac()), 1.0
+    if reading == "c = Tornado's C_mac":
+        return ae.with_inputs(pa, c_ref=ae.published_aero("tornado").c_ref), 1.0
     if reading == "S_w / 2 (half wing)":
         return ae.with_inputs(pa, S_w=pa.S_w / 2), 1.0
     if reading == "semispan in plane":
@@ -376,6 +365,41 @@ def _reading_freqs(S_w, c_ref, semispan):
     return _feature_freqs({d: ae.bode_features(
         ae.state_space(ctx.V, ctx.h, variant="published", damping=bool(d),
                        structure=ctx.pub_struct, aero=aero), F_FINE) for d in (0, 1)})
+
+
+def table_damped_peaks(readings=("baseline", "c = Tornado's C_mac"), ctx=None,
+                       band_db=0.5) -> pd.DataFrame:
+    """How sharp the damped peaks of Figs 5.10 and 5.12 are, for each reading: our peak
+    frequency [Hz], our magnitude at the published frequency below our peak [dB], and the
+    band [Hz] within ``band_db`` dB of our peak (the published variant is unstable there,
+    Re(lambda) > 0, so the peaks are broad and a peak read off a figure is uncertain by
+    about that band)."""
+    ctx = ctx or context()
+    f = np.linspace(40.0, 80.0, 8001)
+    rows = []
+    for reading in readings:
+        aero, rf = reading_inputs(reading, ctx)
+        aero = ae.with_inputs(aero, S_w=aero.S_w * rf)
+        G = ae.frequency_response(ae.state_space(ctx.V, ctx.h, variant="published",
+                                                 damping=True, structure=ctx.pub_struct,
+                                                 aero=aero), f)
+        mag = 20 * np.log10(np.abs(G))
+        for q, inp, out, kind, damped in QUOTED_FEATURES:
+            if not (damped and kind == "peak"):
+                continue
+            m = mag[("w", "theta").index(out), ("alpha", "delta_c").index(inp)]
+            k, v = int(np.argmax(m)), data.quoted(q).value
+            band = f[m >= m[k] - band_db]
+            rows.append({"reading": reading, "figure": BODE_FIGURES[inp, True],
+                         "response": f"{out}/{inp}", "published [Hz]": v,
+                         "ours [Hz]": f[k], "Δ [Hz]": f[k] - v,
+                         "below peak at published f [dB]": float(m[k] - np.interp(v, f, m)),
+                         f"{band_db:g} dB band from [Hz]": band.min(),
+                         f"{band_db:g} dB band to [Hz]": band.max()})
+    return _captioned(pd.DataFrame(rows),
+                      f"Damped peaks of Figs 5.10 and 5.12 (published variant): our peak, "
+                      f"how far our magnitude at the published frequency lies below it, and "
+                      f"the band within {band_db:g} dB of our peak.")
 
 
 def table_bode_sensitivity(ctx=None) -> pd.DataFrame:
