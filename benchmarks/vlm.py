@@ -10,7 +10,12 @@ Measures, in one run:
    free stream): solve-time ratio (target >= 6x at N ~ 4000) and CL of both;
 3. optionally (``--big``) the N = 8000 wing alone and the Citation V at N ~ 7800 (every
    input): solve and derivative set with their peak resident memory (target: fits in
-   4 GB thanks to the chunked influence assembly).
+   4 GB thanks to the chunked influence assembly);
+4. where the CL and Cm of the two codes part, on the wing alone at 8 x 8 panels a
+   partition, alpha = 2 deg and the state's alpha: trailing legs along body x in both
+   codes (``wake=(1, 0, 0)``, ``align_trailing_vortices_with_wind=False``) for the
+   planar flat wing, the dihedral alone, the twist alone and both, then legs along the
+   free stream for the planar flat wing and the real one.
 
 AeroSandbox is installed for this benchmark only (``pip install aerosandbox``); it is
 not a dependency of vcwing.  BLAS is pinned to one thread for both codes
@@ -53,10 +58,23 @@ normals turn with an input keep ONE projection each (``T g`` follows exactly fro
 ``A g``), and ``A^T`` (Fortran-ordered) is factored in place.  Wing alone against
 AeroSandbox 4.2.10 ``VortexLatticeMethod`` on identical lattices: speed-up 2.2 / 1.8 at
 N = 400, 2.0 / 1.8 at N = 1000, 12.4 / 10.5 at N = 4000 (target >= 6 at N ~ 4000: met);
-CL 0.9944 (ours) against 1.0119 (AeroSandbox) at N = 4000, a 1.8 % difference not
-investigated here.  The derivative-set ratio is within 1.3 at every size in both runs;
-the remaining scatter (0.9-1.25 for the wing alone, whose derivative set adds < 1 s of
-work to a 12 s solve) is the machine load.
+CL 0.9944 (ours) against 1.0119 (AeroSandbox) at N = 4000, a 1.8 % difference that
+item 4 explains (2026-12-13, N = 640, ours / ASB - 1 at alpha = 2 / 10.39 deg).  With the
+legs along body x, the planar, flat, untwisted wing agrees to round-off (CL -2.4e-13 /
+-2.4e-13, Cm -1.9e-12 / -3.6e-12: both codes build the same horseshoes, bound vortex at
+the panel quarter chord, legs along x), and so does the wing with its dihedral alone.
+Twist parts them: CL -0.59 / -0.39 % alone, +0.59 / +0.72 % with the dihedral (Cm
+within 5.1e-4), because AeroSandbox rotates the sections about their leading edges (a
+warped surface whose normals lean spanwise, by up to 2.1 deg) where vcwing rotates the
+normals of the planar lattice (small-angle incidence, as Tornado's camber and AVL); the
+normals' x components agree within 0.003 deg (lean and x components: a side check of the
+two lattices, not printed).  With the legs along the free stream the
+leg model adds the rest, growing with alpha: CL -0.24 / -1.79 % on the planar flat wing,
+-0.69 / -1.92 % on the real one (Cm within 7.3e-4 / 3.4e-3): AeroSandbox's legs leave the
+bound vortex straight along the wind, vcwing's (Tornado's 7-segment horseshoe) run along
+the panel to the trailing edge and only then along the free stream.  The derivative-set
+ratio is within 1.3 at every size in both runs; the remaining scatter (0.9-1.25 for the
+wing alone, whose derivative set adds < 1 s of work to a 12 s solve) is the machine load.
 """
 
 from __future__ import annotations
@@ -178,6 +196,53 @@ def versus_aerosandbox(sizes, repeat):
               f"{s.CL:.4f}   {float(ra['CL']):.4f}")
 
 
+def wing_variant(ac: Aircraft, twist: bool, dihedral: bool) -> Aircraft:
+    """``ac`` with the incidence (twist) and/or the dihedral of every wing partition set
+    to zero (both False: the planar, flat, untwisted wing)."""
+    w = ac.surface("wing")
+    parts = tuple(replace(p, incidence=p.incidence if twist else (0.0, 0.0),
+                          dihedral=p.dihedral if dihedral else 0.0) for p in w.partitions)
+    return replace(ac, surfaces=(replace(w, partitions=parts),))
+
+
+def agreement_with_aerosandbox(k, m):
+    """Where CL and Cm of the two codes part (wing alone, k x m panels a partition, legs
+    along body x or along the free stream in both codes): the planar flat wing with x legs
+    builds the same horseshoes (round-off); twist is applied as section rotation in
+    AeroSandbox, as normal rotation here; free-stream legs leave the bound vortex along the
+    wind in AeroSandbox, the trailing edge here (Tornado's 7-segment horseshoe)."""
+    try:
+        import aerosandbox as asb
+    except ImportError:
+        print("AeroSandbox not installed: skipping the agreement table")
+        return
+    base = uniform_wing(k, m)
+    cases = (("planar flat / x-wake", wing_variant(base, False, False), False),
+             ("dihedral only / x-wake", wing_variant(base, False, True), False),
+             ("twist only / x-wake", wing_variant(base, True, False), False),
+             ("twist+dihedral / x-wake", base, False),
+             ("planar flat / free-stream wake", wing_variant(base, False, False), True),
+             ("twist+dihedral / free-stream wake", base, True))
+    n = vlm.build_lattice(base).n_panels
+    print(f"\nAgreement with AeroSandbox, wing alone, {k} x {m} panels a partition "
+          f"(N = {n}; rel. = ours / ASB - 1; dCm = ours - ASB)")
+    print(f"{'alpha':>6}  {'case':<34}{'CL ours':>9}{'CL ASB':>9}{'rel.':>10}"
+          f"{'Cm ours':>9}{'Cm ASB':>9}{'rel.':>10}{'dCm':>10}")
+    for alpha in (math.radians(2.0), STATE.alpha):
+        state = WING_STATE.with_(alpha=alpha)
+        for label, ac, wind in cases:
+            s = vlm.solve(ac, state, wake=None if wind else (1.0, 0.0, 0.0))
+            r = asb.VortexLatticeMethod(
+                airplane=asb_wing(ac),
+                op_point=asb.OperatingPoint(velocity=state.V, alpha=math.degrees(alpha)),
+                spanwise_resolution=k, chordwise_resolution=m,
+                spanwise_spacing_function=np.linspace, chordwise_spacing_function=np.linspace,
+                align_trailing_vortices_with_wind=wind).run()
+            cl, cm = float(r["CL"]), float(r["Cm"])
+            print(f"{math.degrees(alpha):6.2f}  {label:<34}{s.CL:9.5f}{cl:9.5f}"
+                  f"{s.CL / cl - 1:10.2e}{s.Cm:9.5f}{cm:9.5f}{s.Cm / cm - 1:10.2e}"
+                  f"{s.Cm - cm:10.2e}")
+
 def big(repeat):
     """N = 8000 wing in a fresh process, so that the peak resident memory is ours."""
     import subprocess
@@ -232,6 +297,7 @@ def main(argv=None):
     citation_rows(factors, repeat)
     sizes = [(4, 10), (10, 10)] if a.quick else [(4, 10), (10, 10), (20, 20)]
     versus_aerosandbox(sizes, repeat)
+    agreement_with_aerosandbox(8, 8)
     if a.big:
         big(1)
 
