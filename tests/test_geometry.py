@@ -94,3 +94,18 @@ def test_bad_geometry_raises():
 def test_missing_geometry_file(tmp_path):
     with pytest.raises(FileNotFoundError):
         vcwing.citation_v(path=tmp_path / "nope.csv")
+
+
+def test_citation_overrides_replace_file_values_and_reject_unknown_keys():
+    base = vcwing.citation_v()
+    swept = vcwing.citation_v(overrides={("wing", "sweep_le"): 18.0})
+    assert swept.surface("wing").partitions[2].sweep == pytest.approx(math.radians(18.0))
+    # more sweep moves the outer wing aft: the tip leading edge x grows
+    assert (swept.surface("wing").stations()["le"][-1][0]
+            > base.surface("wing").stations()["le"][-1][0])
+    moved = vcwing.citation_v(overrides={("cg", "x"): -0.5})
+    assert moved.cg[0] == -0.5 and base.cg[0] != -0.5
+    with pytest.raises(ValueError, match="not a parameter"):
+        vcwing.citation_v(overrides={("wing", "no_such"): 1.0})
+    with pytest.raises(ValueError, match="finite"):
+        vcwing.citation_v(overrides={("wing", "sweep_le"): float("nan")})

@@ -52,3 +52,24 @@ def test_trim_bad_input_and_out_of_range():
         trim.level_flight(ac, 6895.0, 25.0, 1000.0)  # far below stall speed
     with pytest.raises(ValueError, match="coefficients"):
         trim.level_flight(ac, 6895.0, 58.0, 1000.0, method="linear")
+
+
+def test_forward_cg_needs_more_up_elevator_and_is_more_stable():
+    # static stability: moving the moment reference forward makes Cm_alpha more negative
+    # and needs a more negative (trailing-edge-up) trim elevator; the trim alpha rises
+    # because the tail then carries more down-load
+    t = {x: trim.level_flight(vcwing.citation_v(overrides={("cg", "x"): x}), 6895, 58, 1000)
+         for x in (-0.479, -0.215)}
+    assert t[-0.479].delta_e < t[-0.215].delta_e
+    assert t[-0.479].alpha > t[-0.215].alpha
+    # moment transfer at one state: Cm(P) - Cm(O) = (x_O - x_P) CZ / c with CZ = -Fz/(qS),
+    # CZ = -(CL cos a + CD sin a); its alpha derivative from the lattice derivatives
+    st = t[-0.215].state
+    ac = {x: vcwing.citation_v(overrides={("cg", "x"): x}) for x in t}
+    d = {x: vlm.derivatives(ac[x], st) for x in t}
+    s0 = vlm.solve(ac[-0.215], st)
+    a = st.alpha
+    cz_a = -(d[-0.215].loc["CL", "alpha"] * math.cos(a) - s0.CL * math.sin(a)
+             + d[-0.215].loc["CD", "alpha"] * math.sin(a) + s0.CD * math.cos(a))
+    dcm = d[-0.479].loc["Cm", "alpha"] - d[-0.215].loc["Cm", "alpha"]
+    assert dcm == pytest.approx((-0.215 + 0.479) * cz_a / ac[-0.215].c, rel=1e-6)

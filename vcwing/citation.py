@@ -51,9 +51,17 @@ def geometry_table(path=None):
 
 
 class _Params:
-    def __init__(self, df, path):
+    def __init__(self, df, path, overrides=None):
         self._v = {(r.item, r.parameter): (float(r.value), r.unit) for r in df.itertuples()}
         self.path = path
+        for key, value in (overrides or {}).items():
+            if key not in self._v:
+                raise ValueError(f"{path}: overrides names {key!r}, which is not a parameter "
+                                 f"of the file (keys are (item, parameter) pairs)")
+            value = float(value)
+            if not math.isfinite(value):
+                raise ValueError(f"overrides[{key!r}] must be finite, got {value!r}")
+            self._v[key] = (value, self._v[key][1])
 
     def __call__(self, item, parameter):
         try:
@@ -104,7 +112,8 @@ def _fin_partitions(P, rudder, split=True):
 def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0,
                fuselage: bool | str = False, engine: bool = True, tails: bool = True,
                camber: bool = True, camber_form: str = "standard",
-               fin_split: bool = True, vortex_core: float | None = None) -> Aircraft:
+               fin_split: bool = True, vortex_core: float | None = None,
+               overrides: dict | None = None) -> Aircraft:
     """The Citation V lattice of Appendix A.
 
     Parameters
@@ -134,9 +143,12 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     vortex_core : finite vortex-core radius [m] of every vortex segment and trailing leg
         (``Aircraft.vortex_core``); None takes ``vlm.vortex_core`` of the geometry file
         (0: Tornado's singular line vortex).
+    overrides : ``{(item, parameter): value}`` replacing values of the geometry file, in the
+        file's units (degrees where its unit column says deg), for sensitivity studies of
+        the unprinted or poorly recoverable values (e.g. ``{("wing", "sweep_le"): 15.0}``).
     """
     path = Path(path) if path is not None else GEOMETRY_FILE
-    P = _Params(_read(str(path)), path)
+    P = _Params(_read(str(path)), path, overrides)
     parts_items = P.items("wing.p")
     spans = [P(i, "span") for i in parts_items]
     total = sum(spans)

@@ -34,6 +34,7 @@ __all__ = [
     "solution_summary", "derivative_check", "lifting_line_cl_alpha", "table_3_2b",
     "figure_a_1_2", "three_view_summary", "geometry_summary", "planform_checks",
     "table_e_1", "appendix_e_summary", "CN_BETA_VARIANTS", "table_4_3d",
+    "GEOMETRY_VARIANTS", "table_4_1c", "value_for_tornado_trim",
 ]
 
 WAKE_X = (1.0, 0.0, 0.0)
@@ -179,6 +180,91 @@ def variants_summary() -> dict:
             "wing_te_x": wing_te_x, "plate_te_x": plate_te_x, "plate_z": fh.apex[2],
             "miss": miss, "var": var,
             "panel_chord_root": wing.root_chord / wing.partitions[0].n_chord}
+
+
+def _tornado_ref_cg_x(percent):
+    from ..vlm.tornado import percent_mac_point
+
+    return percent_mac_point(citation_v(), percent)[0]
+
+
+#: Table 4.1c: name -> overrides of data/citation_v.csv (file units: deg, m, -); one
+#: unprinted or poorly recoverable value changed at a time (free-stream wake, no plates).
+GEOMETRY_VARIANTS = {
+    "default": {},
+    "wing LE sweep 6 deg": {("wing", "sweep_le"): 6.0},
+    "wing LE sweep 18 deg": {("wing", "sweep_le"): 18.0},
+    "h-tail LE sweep 0 deg": {("htail", "sweep_le"): 0.0},
+    "h-tail LE sweep 25 deg": {("htail", "sweep_le"): 25.0},
+    "elevator 0.40 c": {("elevator", "chord_fraction"): 0.40},
+    "h-tail incidence -1.117 deg": {("htail", "incidence"): -1.117},
+    "no engine plate": None,  # citation_v(engine=False)
+    "moment reference at 21.5 % of Tornado's MAC": "tornado_cg",
+}
+
+
+def _geometry_aircraft(spec):
+    if spec is None:
+        return {"engine": False}
+    if spec == "tornado_cg":
+        return {"overrides": {("cg", "x"): _tornado_ref_cg_x(21.5)}}
+    return {"overrides": spec} if spec else {}
+
+
+def _x_le_at_mac(ac):
+    """Wing leading-edge x [m] at the Table C.1 MAC station y_mac (projected)."""
+    st = ac.surface("wing").stations()
+    return float(np.interp(ac.notes["y_mac"], st["le"][:, 1], st["le"][:, 0]))
+
+
+@lru_cache(maxsize=1)
+def table_4_1c() -> pd.DataFrame:
+    """Table 4.1c (not in the dissertation): trim and static stability when one unprinted
+    geometric value of the lattice is changed (:data:`GEOMETRY_VARIANTS`), with Cm_alpha
+    also divided by Tornado's default reference chord (:mod:`vcwing.vlm.tornado`) and the
+    wing leading edge at the MAC station against Table C.1's x_mac."""
+    from ..vlm.tornado import tornado_reference
+
+    c = context()
+    kws = {k: (_geometry_aircraft(v), None) for k, v in GEOMETRY_VARIANTS.items()}
+    df = report.model_variants(kws, c.mass, c.V, c.h)
+    cmac, x_le = {}, {}
+    for k, (kw, _) in kws.items():
+        ac = citation_v(**kw)
+        cmac[k] = df.loc[k, "Cm_alpha [1/rad]"] * ac.c / tornado_reference(ac).C_mac
+        x_le[k] = _x_le_at_mac(ac) - ac.notes["x_mac"]
+    df["Cm_alpha per Tornado C_mac [1/rad]"] = pd.Series(cmac)
+    df["wing LE at y_mac - x_mac [m]"] = pd.Series(x_le)
+    df["delta_e miss [deg]"] = df["delta_e [deg]"] - c.t41["delta_e_deg"]
+    return df.drop(columns=["Cn_beta [1/rad]"])
+
+
+@lru_cache(maxsize=4)
+def value_for_tornado_trim(item: str, parameter: str, lo: float, hi: float) -> dict:
+    """The value (file units) of one geometry-file entry at which our lattice trim
+    elevator equals Table 4.1's, by brentq in [lo, hi] (e.g. ``("wing", "sweep_le", 12.24,
+    20.0)`` or ``("cg", "x", -0.8, -0.347)``), with the trim and derivatives there and the
+    wing leading edge at the MAC station minus Table C.1's x_mac [m]."""
+    from scipy.optimize import brentq
+
+    from ..trim import level_flight
+
+    c = context()
+    target = float(c.t41["delta_e_deg"])
+
+    def ac_of(v):
+        return citation_v(overrides={(item, parameter): v})
+
+    def miss(v):
+        return level_flight(ac_of(v), c.mass, c.V, c.h).delta_e_deg - target
+
+    v = brentq(miss, lo, hi, xtol=1e-3 * abs(hi - lo))
+    ac = ac_of(v)
+    t = level_flight(ac, c.mass, c.V, c.h)
+    d = vlm.derivatives(ac, t.state)
+    return {"value": v, "alpha_deg": t.alpha_deg, "delta_e_deg": t.delta_e_deg,
+            "CL_alpha": float(d.loc["CL", "alpha"]), "Cm_alpha": float(d.loc["Cm", "alpha"]),
+            "x_le_shift": _x_le_at_mac(ac) - ac.notes["x_mac"]}
 
 
 def figure_4_1(ctx=None):
