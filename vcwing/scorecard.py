@@ -393,7 +393,10 @@ def rows_trim():
         return (f"our lattice trim ({tv.iterations} Newton iterations on Eq 4.1) misses by "
                 f"{miss:+.2f} deg, {'within' if abs(miss) <= tol else 'outside'} the "
                 f"{tol:g} deg target: the trim elevator is set by the static margin, which "
-                "the unprinted sweeps and fuselage decide (Cm_alpha, Table 4.2; Sec. 4.1)")
+                "the unprinted sweeps and fuselage decide (Cm_alpha, Table 4.2; Sec. 4.1); "
+                "Table 4.1c reproduces both trim values only with the wing further aft than "
+                "Table C.1's x_mac or the moment reference ahead of the forward CG limit of "
+                "Figure D.1")
 
     rows += [
         _num("trim.alpha", sec, "trim angle of attack", "Table 4.1, Sec. 6.2", "deg",
@@ -1062,8 +1065,10 @@ def rows_aeroelastic():
             f"ae.{qid}_{out}_{inp}", sec, f"{'damped' if d else 'undamped'} {kind}, "
             f"{out}/{inp}", f"Figure {_FIG[inp, d]}, Sec. 5.3", "Hz", f"Q|{qid}", dis, con,
             0.0, rtol=BODE_RTOL, basis="5 %: a line width on the log-frequency axes",
-            cause="a few per cent, the width of a line on the log-frequency axes; no single "
-                  "reading of the inputs closes all misses",
+            cause="a few per cent, the width of a line on the log-frequency axes; Tornado's "
+                  "default reference chord in K_aero(2,2) (published_aero('tornado')) brings "
+                  "all undamped features within 1 Hz, and the damped peaks are too flat to "
+                  "be read to 1 Hz (Sec. 5.3 of the book)",
             consistent=("nearest feature of the consistent wing, which resonates at its "
                         "structural frequencies" if _finite(con) else
                         "the consistent wing has no such feature"), where=where))
