@@ -23,6 +23,7 @@ bibtex_bibfiles:
   - book/references.bib
 
 html:
+  favicon: book/favicon.png  # a local icon: no favicon.ico request that 404s offline
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false

@@ -126,7 +126,7 @@ class Visit:
             route.continue_()
 
     def _response(self, response):
-        if response.status >= 400 and urlsplit(response.url).path != "/favicon.ico":
+        if response.status >= 400:  # the book ships its favicon (_config.yml html.favicon)
             self.failed.append(f"{response.status} {response.url}")
 
     def close(self):
