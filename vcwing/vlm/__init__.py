@@ -4,7 +4,8 @@ Modules: :mod:`~vcwing.vlm.state` (FlightState), :mod:`~vcwing.vlm.lattice` (pan
 :mod:`~vcwing.vlm.influence` (Biot-Savart, chunked), :mod:`~vcwing.vlm.solve` (solution,
 forces, strips, Trefftz drag), :mod:`~vcwing.vlm.derivatives` (exact linearization with
 one LU factorization: stability and control derivatives, strip lift slopes, camber
-influence).  Axes and sign conventions: see :mod:`vcwing.vlm.solve`.
+influence), :mod:`~vcwing.vlm.tornado` (Tornado's default reference quantities, for
+reading its published coefficients), :mod:`~vcwing.vlm.report` (tables of Sec. 4.1).  Axes and sign conventions: see :mod:`vcwing.vlm.solve`.
 """
 
 from .derivatives import (
