@@ -5,7 +5,8 @@ Modules: :mod:`~vcwing.vlm.state` (FlightState), :mod:`~vcwing.vlm.lattice` (pan
 forces, strips, Trefftz drag), :mod:`~vcwing.vlm.derivatives` (exact linearization with
 one LU factorization: stability and control derivatives, strip lift slopes, camber
 influence), :mod:`~vcwing.vlm.tornado` (Tornado's default reference quantities, for
-reading its published coefficients), :mod:`~vcwing.vlm.report` (tables of Sec. 4.1).  Axes and sign conventions: see :mod:`vcwing.vlm.solve`.
+reading its published coefficients), :mod:`~vcwing.vlm.report` (tables of Sec. 4.1).
+Axes and sign conventions: see :mod:`vcwing.vlm.solve`.
 """
 
 from .derivatives import (
