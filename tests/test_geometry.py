@@ -109,3 +109,17 @@ def test_citation_overrides_replace_file_values_and_reject_unknown_keys():
         vcwing.citation_v(overrides={("wing", "no_such"): 1.0})
     with pytest.raises(ValueError, match="finite"):
         vcwing.citation_v(overrides={("wing", "sweep_le"): float("nan")})
+
+
+def test_twist_laws_keep_the_printed_end_incidences():
+    ir, it = (math.radians(data.parameter("C.1", k)) for k in ("i_wr_deg", "i_wt_deg"))
+    for law in (0, 1):
+        p = vcwing.citation_v(overrides={("wing", "twist_law"): law}).surface("wing").partitions
+        assert p[0].incidence[0] == pytest.approx(ir) and p[-1].incidence[1] == pytest.approx(it)
+        ends = [q.incidence for q in p]
+        # continuous from partition to partition
+        assert all(a[1] == pytest.approx(b[0]) for a, b in zip(ends[:-1], ends[1:], strict=True))
+    p1 = vcwing.citation_v(overrides={("wing", "twist_law"): 1}).surface("wing").partitions[0]
+    assert p1.incidence == pytest.approx((ir, ir))  # carry-through untwisted
+    with pytest.raises(ValueError, match="twist_law"):
+        vcwing.citation_v(overrides={("wing", "twist_law"): 2})

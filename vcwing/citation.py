@@ -6,7 +6,8 @@ C.1-C.3, D.1, Sec. 4.1) or is marked as an assumption with its reason:
 
 * wing: five partitions (spans, tapers and spanwise panel counts of Figure A.2), 10
   chordwise panels (Sec. 4.1.2), 4 deg dihedral, incidence 3.167 deg at the root and
-  -0.867 deg at the tip, linear in span between them (assumption), a straight leading
+  -0.867 deg at the tip, linear in span between them (assumption; ``wing.twist_law`` 1
+  holds the root incidence over the carry-through partition), a straight leading
   edge from the apex through the MAC leading edge of Table C.1 (assumption: sweep not
   printed), NACA 230 mean line with the variable-camber law of Eq 3.10, 0.32 c ailerons on
   the 4th partition;
@@ -153,11 +154,16 @@ def citation_v(*, path=None, span_factor: float = 1.0, chord_factor: float = 1.0
     spans = [P(i, "span") for i in parts_items]
     total = sum(spans)
     ir, it = P("wing", "incidence_root"), P("wing", "incidence_tip")
-    if P("wing", "twist_law") != 0:
-        raise ValueError(f"{path}: wing.twist_law must be 0 (linear), got "
-                         f"{P('wing', 'twist_law')}")
-    edges = np.concatenate([[0.0], np.cumsum(spans)]) / total
-    inc = ir + (it - ir) * edges
+    law = P("wing", "twist_law")
+    if law not in (0, 1):
+        raise ValueError(f"{path}: wing.twist_law must be 0 (incidence linear in span from "
+                         f"root to tip) or 1 (root incidence over the carry-through partition, "
+                         f"linear outboard), got {law}")
+    edges = np.concatenate([[0.0], np.cumsum(spans)])
+    if law == 0:
+        inc = ir + (it - ir) * edges / total
+    else:
+        inc = ir + (it - ir) * np.clip((edges - spans[0]) / (total - spans[0]), 0.0, 1.0)
     ail_part = P.count("aileron", "partition")
     if not 1 <= ail_part <= len(spans):
         raise ValueError(f"{path}: aileron.partition must be in 1..{len(spans)}, got "

@@ -198,6 +198,7 @@ GEOMETRY_VARIANTS = {
     "h-tail LE sweep 25 deg": {("htail", "sweep_le"): 25.0},
     "elevator 0.40 c": {("elevator", "chord_fraction"): 0.40},
     "h-tail incidence -1.117 deg": {("htail", "incidence"): -1.117},
+    "wing twist: root incidence over the carry-through": {("wing", "twist_law"): 1},
     "no engine plate": None,  # citation_v(engine=False)
     "moment reference at 21.5 % of Tornado's MAC": "tornado_cg",
 }
