@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from vcwing import data, trim, vlm
-from vcwing.citation import citation_v
+from vcwing.citation import citation_v, geometry_table
 from vcwing.vlm import report
 
 __all__ = [
@@ -182,34 +182,41 @@ def variants_summary() -> dict:
             "panel_chord_root": wing.root_chord / wing.partitions[0].n_chord}
 
 
-def _tornado_ref_cg_x(percent):
+def _cg_at_tornado_mac():
+    """citation_v keywords putting the moment reference where Tornado's menu would put the
+    nominal CG: at Table D.1's MAC fraction of Tornado's own MAC (vcwing.vlm.tornado)."""
     from ..vlm.tornado import percent_mac_point
 
-    return percent_mac_point(citation_v(), percent)[0]
+    x = percent_mac_point(citation_v(), data.quoted("cg_mac_fraction").value)[0]
+    return {"overrides": {("cg", "x"): x}}
 
 
-#: Table 4.1c: name -> overrides of data/citation_v.csv (file units: deg, m, -); one
-#: unprinted or poorly recoverable value changed at a time (free-stream wake, no plates).
+def _htail_minus_1deg():
+    """citation_v keywords: the tail incidence of Table C.2 lowered by 1 deg."""
+    ih = math.degrees(citation_v().surface("htail").partitions[0].incidence[0])
+    return {"overrides": {("htail", "incidence"): ih - 1.0}}
+
+
+#: Table 4.1c: name -> citation_v keywords (or a function returning them); one unprinted or
+#: poorly recoverable value changed at a time (overrides in the units of
+#: data/citation_v.csv; free-stream wake, no plates).
 GEOMETRY_VARIANTS = {
     "default": {},
-    "wing LE sweep 6 deg": {("wing", "sweep_le"): 6.0},
-    "wing LE sweep 18 deg": {("wing", "sweep_le"): 18.0},
-    "h-tail LE sweep 0 deg": {("htail", "sweep_le"): 0.0},
-    "h-tail LE sweep 25 deg": {("htail", "sweep_le"): 25.0},
-    "elevator 0.40 c": {("elevator", "chord_fraction"): 0.40},
-    "h-tail incidence -1.117 deg": {("htail", "incidence"): -1.117},
-    "wing twist: root incidence over the carry-through": {("wing", "twist_law"): 1},
-    "no engine plate": None,  # citation_v(engine=False)
-    "moment reference at 21.5 % of Tornado's MAC": "tornado_cg",
+    "wing LE sweep 6 deg": {"overrides": {("wing", "sweep_le"): 6.0}},
+    "wing LE sweep 18 deg": {"overrides": {("wing", "sweep_le"): 18.0}},
+    "h-tail LE sweep 0 deg": {"overrides": {("htail", "sweep_le"): 0.0}},
+    "h-tail LE sweep 25 deg": {"overrides": {("htail", "sweep_le"): 25.0}},
+    "elevator 0.40 c": {"overrides": {("elevator", "chord_fraction"): 0.40}},
+    "h-tail incidence 1 deg lower": _htail_minus_1deg,
+    "wing twist: root incidence over the carry-through":
+        {"overrides": {("wing", "twist_law"): 1}},
+    "no engine plate": {"engine": False},
+    "moment reference at the nominal CG fraction of Tornado's MAC": _cg_at_tornado_mac,
 }
 
 
 def _geometry_aircraft(spec):
-    if spec is None:
-        return {"engine": False}
-    if spec == "tornado_cg":
-        return {"overrides": {("cg", "x"): _tornado_ref_cg_x(21.5)}}
-    return {"overrides": spec} if spec else {}
+    return spec() if callable(spec) else spec
 
 
 def _x_le_at_mac(ac):
@@ -241,11 +248,12 @@ def table_4_1c() -> pd.DataFrame:
 
 
 @lru_cache(maxsize=4)
-def value_for_tornado_trim(item: str, parameter: str, lo: float, hi: float) -> dict:
+def value_for_tornado_trim(item: str, parameter: str, limit: float) -> dict:
     """The value (file units) of one geometry-file entry at which our lattice trim
-    elevator equals Table 4.1's, by brentq in [lo, hi] (e.g. ``("wing", "sweep_le", 12.24,
-    20.0)`` or ``("cg", "x", -0.8, -0.347)``), with the trim and derivatives there and the
-    wing leading edge at the MAC station minus Table C.1's x_mac [m]."""
+    elevator equals Table 4.1's, by brentq between the file's value and ``limit`` (e.g.
+    ``("wing", "sweep_le", 20.0)`` or ``("cg", "x", -0.8)``), with the trim and
+    derivatives there and the wing leading edge at the MAC station minus Table C.1's
+    x_mac [m]."""
     from scipy.optimize import brentq
 
     from ..trim import level_flight
@@ -259,7 +267,9 @@ def value_for_tornado_trim(item: str, parameter: str, lo: float, hi: float) -> d
     def miss(v):
         return level_flight(ac_of(v), c.mass, c.V, c.h).delta_e_deg - target
 
-    v = brentq(miss, lo, hi, xtol=1e-3 * abs(hi - lo))
+    start = float(geometry_table().set_index(["item", "parameter"]).loc[(item, parameter),
+                                                                        "value"])
+    v = brentq(miss, start, limit, xtol=1e-3 * abs(limit - start))
     ac = ac_of(v)
     t = level_flight(ac, c.mass, c.V, c.h)
     d = vlm.derivatives(ac, t.state)
